@@ -18,6 +18,17 @@ add_library(propload_model STATIC
 
 add_library(propload_xfoil STATIC polar/xfoil_polar.cpp)
 target_link_libraries(propload_xfoil PUBLIC propload_io PRIVATE propload_warnings)
+
+# Preloaded into xfoil to keep its floating-point traps off (see the source). Built without the
+# sanitizers: it is loaded into a program that is not instrumented.
+include(GNUInstallDirs)
+add_library(propload_xfoil_no_fpe_traps MODULE polar/xfoil_no_fpe_traps.c)
+set_target_properties(propload_xfoil_no_fpe_traps PROPERTIES PREFIX "lib" COMPILE_OPTIONS "" LINK_OPTIONS ""
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set(PROPLOAD_XFOIL_SHIM_NAME libpropload_xfoil_no_fpe_traps.so)
+target_compile_definitions(propload_xfoil PRIVATE PROPLOAD_XFOIL_SHIM_NAME="${PROPLOAD_XFOIL_SHIM_NAME}"
+                           PROPLOAD_XFOIL_SHIM_INSTALL_DIR="../${CMAKE_INSTALL_LIBDIR}/propload")
+install(TARGETS propload_xfoil_no_fpe_traps LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/propload)
 target_include_directories(propload_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(propload_model PRIVATE propload_warnings)
 
@@ -62,6 +73,7 @@ add_executable(propload
   cli/table_commands.cpp
   cli/provenance.cpp)
 target_compile_definitions(propload PRIVATE PROPLOAD_VERSION="${PROJECT_VERSION}")
+add_dependencies(propload propload_xfoil_no_fpe_traps)
 target_link_libraries(propload PRIVATE propload_table propload_xfoil propload_io Boost::program_options propload_warnings)
 
 set_target_properties(propload PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)

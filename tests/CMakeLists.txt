@@ -102,7 +102,7 @@ add_test(NAME validation_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_
 propload_cli(lookup 0 "CFx +[-0-9.e+]+ +[-0-9.e+]+ " lookup --table ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5 --case ${thesis} --J 0.9 --pitch-deg 25 --alpha-deg 5)
 set_tests_properties(cli_lookup PROPERTIES FIXTURES_REQUIRED runtime_table)
 
-# The XFOIL pipeline (skipped when xfoil or xvfb-run is missing).
+# The XFOIL pipeline (skipped when xfoil is missing).
 foreach(t lift_slope regenerate no_convergence missing_xfoil bad_coordinates)
   add_test(NAME xfoil_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/polar/xfoil_tests.sh $<TARGET_FILE:propload>
                                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/xfoil_${t} ${t})

@@ -58,6 +58,22 @@ std::string normalised_coordinates(const std::string& path, std::string& name) {
     return out.str();
 }
 
+// The trap-neutralising library (xfoil_no_fpe_traps.c): PROPLOAD_XFOIL_SHIM if set, else beside
+// the propload executable (build tree), else in the installed library folder. Empty when none is
+// found; xfoil then runs with its traps, which works on CPUs without AVX-512.
+std::filesystem::path no_fpe_traps_library() {
+    if (const char* given = std::getenv("PROPLOAD_XFOIL_SHIM")) return given;
+    std::error_code error;
+    const auto executable = std::filesystem::read_symlink("/proc/self/exe", error);
+    if (error) return {};
+    for (const auto& dir : {executable.parent_path(),
+                            executable.parent_path() / PROPLOAD_XFOIL_SHIM_INSTALL_DIR}) {
+        const auto candidate = dir / PROPLOAD_XFOIL_SHIM_NAME;
+        if (std::filesystem::exists(candidate, error)) return candidate.lexically_normal();
+    }
+    return {};
+}
+
 std::vector<double> sweep(double from, double to, double step) {
     std::vector<double> angles;
     const int n = static_cast<int>(std::floor(std::abs(to - from) / step + 1e-9));
@@ -76,10 +92,9 @@ std::string format(double v) {
 
 XfoilPolar run_xfoil(const XfoilRequest& request, const std::string& program_version,
                      const std::string& date) {
-    if (!on_path("xfoil") || !on_path("xvfb-run")) {
+    if (!on_path("xfoil")) {
         throw InputError(
-            "xfoil and xvfb-run are needed: install the Debian packages xfoil, xvfb and xauth "
-            "(scripts/setup.sh does)");
+            "xfoil is needed: install the Debian package xfoil (scripts/setup.sh does)");
     }
     if (!(request.reynolds > 0.0) || !(request.mach >= 0.0 && request.mach < 1.0) ||
         !(request.ncrit > 0.0) || !(request.alpha_step_deg > 0.0) ||
@@ -100,7 +115,9 @@ XfoilPolar run_xfoil(const XfoilRequest& request, const std::string& program_ver
         }
     } cleanup{work};
 
+    // PLOP / G F: graphics off, so that no X display is needed.
     std::ostringstream script;
+    script << "PLOP\nG F\n\n";
     if (!request.naca.empty()) {
         result.airfoil_name = "NACA " + request.naca;
         script << "NACA " << request.naca << '\n';
@@ -129,8 +146,11 @@ XfoilPolar run_xfoil(const XfoilRequest& request, const std::string& program_ver
     script << "PACC\n\nQUIT\n";
     write_text_file_atomically((work / "input.txt").string(), script.str());
 
-    const std::string command = "cd " + shell_quote(work.string()) +
-                                " && timeout 600 xvfb-run -a xfoil < input.txt > log.txt 2>&1";
+    const auto shim = no_fpe_traps_library();
+    const std::string preload =
+        shim.empty() ? std::string() : "LD_PRELOAD=" + shell_quote(shim.string()) + " ";
+    const std::string command = "cd " + shell_quote(work.string()) + " && env -u DISPLAY " +
+                                preload + "timeout 600 xfoil < input.txt > log.txt 2>&1";
     const int status = std::system(command.c_str());
     const auto polar_path = work / "polar.txt";
     const std::string polar_text = std::filesystem::exists(polar_path)
@@ -155,10 +175,18 @@ XfoilPolar run_xfoil(const XfoilRequest& request, const std::string& program_ver
         if (std::filesystem::exists(work / "log.txt"))
             log = read_text_file((work / "log.txt").string(), "XFOIL log");
         const auto tail = log.size() > 600 ? log.substr(log.size() - 600) : log;
+        const bool trapped = log.find("Floating-point exception") != std::string::npos ||
+                             log.find("SIGFPE") != std::string::npos;
+        const std::string trap_hint =
+            trapped && shim.empty()
+                ? " XFOIL stopped on a floating-point trap and " PROPLOAD_XFOIL_SHIM_NAME
+                  " was not found beside propload; set PROPLOAD_XFOIL_SHIM to its path."
+                : "";
         throw InputError("xfoil: " + result.airfoil_name + " at Re " + format(request.reynolds) +
                          " converged at " + std::to_string(converged.size()) +
                          " angle(s) only (exit status " + std::to_string(status) +
-                         "); no polar written. End of XFOIL's output:\n" + tail);
+                         "); no polar written." + trap_hint + " End of XFOIL's output:\n" +
+                         tail);
     }
 
     std::sort(requested.begin(), requested.end());
@@ -199,7 +227,7 @@ XfoilPolar run_xfoil(const XfoilRequest& request, const std::string& program_ver
             (request.naca.empty() ? " (coordinates " + request.coordinates_path + ")" : ""),
         " Re = " + format(request.reynolds) + ", Mach = " + format(request.mach) +
             ", ncrit = " + format(request.ncrit),
-        " program: XFOIL 6.99 (Debian package xfoil) under xvfb-run, PANE, ITER " +
+        " program: XFOIL 6.99 (Debian package xfoil), graphics off, FP traps off, PANE, ITER " +
             std::to_string(request.iterations) + ", sweeps from 0 deg; driven by " +
             program_version,
         " date: " + date,

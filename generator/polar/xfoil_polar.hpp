@@ -1,7 +1,7 @@
 #pragma once
-// Section polars from XFOIL (Debian's xfoil 6.99), driven in batch under xvfb-run (xfoil 6.99
-// aborts without a display; switching its graphics off makes this build stop on a
-// floating-point trap). The sweep runs from 0 deg up to the largest angle and from 0 deg down to
+// Section polars from XFOIL (Debian's xfoil 6.99), driven in batch with its graphics off (PLOP,
+// G F: no X display needed) and its floating-point traps off (xfoil_no_fpe_traps.c, preloaded;
+// Debian's build traps, and dies with SIGFPE on CPUs with AVX-512). The sweep runs from 0 deg up to the largest angle and from 0 deg down to
 // the smallest, as XFOIL converges best from attached flow. Angles where XFOIL did not converge
 // are reported: inside the converged range they are filled by linear interpolation between the
 // converged neighbours (the one gap rule, recorded in the polar's header); beyond it the polar
@@ -31,7 +31,7 @@ struct XfoilPolar {
     std::vector<std::string> header; // provenance lines for the polar file
 };
 
-// Throws InputError: xfoil or xvfb-run missing (naming the Debian packages), unreadable
+// Throws InputError: xfoil missing (naming the Debian packages), unreadable
 // coordinates, or XFOIL converging at fewer than 4 angles.
 XfoilPolar run_xfoil(const XfoilRequest& request, const std::string& program_version,
                      const std::string& date);

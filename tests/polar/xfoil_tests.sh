@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# Tests of `propload polar xfoil` against Debian's xfoil (skipped, exit 77, when xfoil or
-# xvfb-run is missing). Usage: xfoil_tests.sh PROPLOAD SOURCE_DIR WORK_DIR TEST
+# Tests of `propload polar xfoil` against Debian's xfoil (skipped, exit 77, when xfoil is
+# missing). No X display is used: DISPLAY is unset to prove it. Usage: xfoil_tests.sh PROPLOAD SOURCE_DIR WORK_DIR TEST
 set -euo pipefail
 propload=$1 src=$2 work=$3 test=$4
 mkdir -p "$work"
 cd "$work"
 fail() { echo "FAIL: $*"; exit 1; }
-if [[ "$test" != missing_xfoil ]] && ! { command -v xfoil && command -v xvfb-run; } >/dev/null; then
-  echo "xfoil or xvfb-run not installed: skipped"
+unset DISPLAY
+if [[ "$test" != missing_xfoil ]] && ! command -v xfoil >/dev/null; then
+  echo "xfoil not installed: skipped"
   exit 77
 fi
 case "$test" in
@@ -48,7 +49,7 @@ pts = [(1 - 0.5 * (1 - math.cos(math.pi * i / 40)), 0.3 * math.sin(7 * math.pi *
 pts += [(x, -y) for x, y in reversed(pts[:-1])]
 open('bad.dat', 'w').write('wavy\n' + ''.join('%f %f\n' % p for p in pts))"
   set +e
-  "$propload" polar xfoil --coords bad.dat --re 1e6 --alpha 0:6:1 -o bad.polar >out.txt 2>&1; rc=$?
+  "$propload" polar xfoil --coords bad.dat --re 1e6 --alpha 0:6:1 --iter 20 -o bad.polar >out.txt 2>&1; rc=$?
   set -e
   cat out.txt | head -5
   [[ $rc -eq 2 ]] || fail "exit $rc, expected 2"
@@ -60,7 +61,7 @@ missing_xfoil)
   PATH=/nonexistent "$propload" polar xfoil --naca 0012 --re 1e6 --alpha -4:4:1 -o x.polar >out.txt 2>&1; rc=$?
   set -e
   [[ $rc -eq 2 ]] || fail "exit $rc, expected 2"
-  grep -q "install the Debian packages xfoil, xvfb and xauth" out.txt || { cat out.txt; fail "no package hint"; }
+  grep -q "install the Debian package xfoil" out.txt || { cat out.txt; fail "no package hint"; }
   ;;
 bad_coordinates)
   printf 'name\n1.0 0.0\n0.5 abc\n' > unreadable.dat
