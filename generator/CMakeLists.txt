@@ -7,6 +7,7 @@ add_library(propload_model STATIC
   model/cubic_spline.cpp
   model/polar.cpp
   model/airfoil_set.cpp
+  model/clenshaw_curtis.cpp
   model/theodorsen.cpp
   model/section_equations.cpp
   model/section_solver.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace propload {
 
@@ -9,6 +10,23 @@ CubicSpline::CubicSpline(std::span<const double> x, std::span<const double> y)
     : x_(x.begin(), x.end()), y_(y.begin(), y.end()), second_derivative_(x.size(), 0.0) {
     assert(x.size() == y.size() && !x.empty());
     const std::size_t n = x_.size();
+    if (n >= 2) {
+        // Bins of the index map: as wide as the narrowest cell, at most 64 per cell on average.
+        double narrowest = x_.back() - x_.front();
+        for (std::size_t i = 0; i + 1 < n; ++i)
+            narrowest = std::min(narrowest, x_[i + 1] - x_[i]);
+        const double span = x_.back() - x_.front();
+        const double bins = std::min(std::ceil(span / narrowest), 64.0 * static_cast<double>(n));
+        bins_per_unit_ = bins / span;
+        first_cell_of_bin_.resize(static_cast<std::size_t>(bins) + 1);
+        std::size_t i = 0;
+        for (std::size_t b = 0; b < first_cell_of_bin_.size(); ++b) {
+            const double start = x_.front() + static_cast<double>(b) / bins_per_unit_;
+            while (i + 2 < n && x_[i + 1] <= start)
+                ++i;
+            first_cell_of_bin_[b] = i;
+        }
+    }
     if (n < 3) return; // linear (n == 2) or constant (n == 1): second derivatives stay zero
     // Tridiagonal system for the second derivatives with natural end conditions (Thomas algorithm).
     std::vector<double> diag(n, 1.0), upper(n, 0.0), rhs(n, 0.0);
@@ -28,12 +46,24 @@ CubicSpline::CubicSpline(std::span<const double> x, std::span<const double> y)
     }
 }
 
+std::size_t CubicSpline::cell(double x) const {
+    const auto bin = static_cast<std::size_t>((x - x_.front()) * bins_per_unit_);
+    std::size_t i = first_cell_of_bin_[std::min(bin, first_cell_of_bin_.size() - 1)];
+    while (i + 2 < x_.size() && x_[i + 1] <= x)
+        ++i;
+    while (i > 0 && x < x_[i]) // a bin start rounded past x
+        --i;
+    return i;
+}
+
 CubicSpline::Sample CubicSpline::value_and_slope(double x) const {
     assert(!x_.empty());
-    if (x_.size() == 1 || x <= x_.front()) return {y_.front(), 0.0};
+    if (x_.size() == 1 || !(x > x_.front())) return {y_.front(), 0.0};
     if (x >= x_.back()) return {y_.back(), 0.0};
-    const auto upper = std::upper_bound(x_.begin(), x_.end(), x);
-    const std::size_t i = static_cast<std::size_t>(upper - x_.begin()) - 1;
+    return value_and_slope_in_cell(cell(x), x);
+}
+
+CubicSpline::Sample CubicSpline::value_and_slope_in_cell(std::size_t i, double x) const {
     const double h = x_[i + 1] - x_[i];
     const double a = (x_[i + 1] - x) / h;
     const double b = 1.0 - a;

@@ -21,12 +21,20 @@ class CubicSpline {
     };
     Sample value_and_slope(double x) const;
 
+    // The cell i with x_i <= x < x_{i+1}, for x strictly inside [x_0, x_n]: a uniform index map
+    // (bins no wider than the narrowest cell) and at most a few steps, no search. Splines sharing
+    // their abscissae can share a cell.
+    std::size_t cell(double x) const;
+    Sample value_and_slope_in_cell(std::size_t i, double x) const;
+
     double front_x() const { return x_.front(); }
     double back_x() const { return x_.back(); }
     bool empty() const { return x_.empty(); }
 
   private:
     std::vector<double> x_, y_, second_derivative_;
+    std::vector<std::size_t> first_cell_of_bin_;
+    double bins_per_unit_ = 0.0;
 };
 
 } // namespace propload

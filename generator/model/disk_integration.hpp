@@ -1,31 +1,43 @@
 #pragma once
 // Integration rules for the elemental coefficients over the disk (thesis eqs. 2.40-2.41,
-// 2.70-2.71, sec. 3.2): adaptive Simpson (Algorithm 2) for the integral over the radius, and for
-// the ring integral over gamma (eqs. 3.10-3.11, with the roles of r and gamma exchanged) either
-// the trapezoidal rule with doubling, which converges geometrically for a smooth periodic
-// integrand, or adaptive Simpson as the thesis does.
+// 2.70-2.71, sec. 3.2).
 //
-// Error control per component j (Algorithm 2 checks each component): a panel of width h is
-// accepted when |S_refined - S| / 15 <= tol * (h / L) * |f_j|_1, with |f_j|_1 the integral of
-// |f_j| estimated on the starting panels; the tolerance is thus relative to each component's own
-// magnitude, and a component that is zero by symmetry cannot force endless refinement.
+// Over the radius, after the tip substitution of integrate_over_radius, one of
+// - Clenshaw-Curtis with nested doubling (the default): the error of the finer rule is estimated
+//   from the change between levels and the observed rate of convergence;
+// - adaptive Simpson (Algorithm 2), as the thesis does, for reference.
+// Over the azimuth, on the folded ring (the integrand pairs the azimuths gamma_c +- delta that
+// see the same flow, so one section solve serves two azimuths; delta in [0, pi]):
+// - the trapezoidal rule with doubling, which converges geometrically for a smooth periodic
+//   integrand, handed to adaptive Simpson where it does not converge (a section changing
+//   solution branch, deep stall), so that only such rings are refined locally;
+// - or adaptive Simpson throughout (the thesis's eqs. 3.10-3.11 with r and gamma exchanged).
+//
+// Error control per component j (Algorithm 2 checks each component): the estimated error of a
+// component is compared with tol * |f_j|_1, |f_j|_1 the integral of |f_j|; the tolerance is thus
+// relative to each component's own magnitude, and a component that is zero by symmetry cannot
+// force endless refinement.
+#include "clenshaw_curtis.hpp"
 #include "load_vector.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
 namespace propload {
 
+enum class RadialRule { clenshaw_curtis, adaptive_simpson };
 enum class AzimuthRule { periodic_trapezoid, adaptive_simpson };
 
 struct IntegrationSettings {
     double tolerance = 1e-5;
+    RadialRule radial_rule = RadialRule::clenshaw_curtis;
     AzimuthRule azimuth_rule = AzimuthRule::periodic_trapezoid;
     int fixed_radial_panels = 0;  // > 0: composite Simpson with this many panels, no adaptation
-    int fixed_azimuth_points = 0; // > 0: trapezoid with this many points, no adaptation
+    int fixed_azimuth_points = 0; // > 0: trapezoid with this many points (rounded up to even)
 };
 
 struct IntegrationReport {
@@ -41,8 +53,42 @@ inline constexpr int initial_panels = 16;
 // is within the tolerance.
 inline constexpr int max_depth = 20;
 // The trapezoidal rule converges geometrically only for a smooth integrand; beyond this many
-// points the ring is handed to adaptive Simpson, which isolates a jump.
+// points on the whole ring (half of them on the folded one) the ring is handed to adaptive
+// Simpson, which isolates a jump.
 inline constexpr int max_azimuth_points = 128;
+inline constexpr int first_folded_intervals = 4; // 8 azimuths on the whole ring, 5 solves
+
+// The error of the finer of two successive levels of a doubled rule, estimated from the change d
+// between them as d r / (1 - r), with r the ratio of the last two changes held in [1/16, 1/2].
+// The integrands are piecewise cubic in the angle of attack (the polars and the blade tables
+// are cubic splines with knots), so both rules converge at fourth order, r = 1/16, where the
+// flow is smooth, and slower where a section stalls or changes solution branch; before a ratio
+// is known, r = 1/4 (second order) is assumed.
+class DoublingErrorEstimate {
+  public:
+    double operator()(double change) {
+        const double ratio =
+            previous_change_ > 0.0 ? std::clamp(change / previous_change_, 1.0 / 16.0, 0.5) : 0.25;
+        previous_change_ = change;
+        return change * ratio / (1.0 - ratio);
+    }
+
+  private:
+    double previous_change_ = 0.0;
+};
+
+// The largest relative change max_j |fine_j - coarse_j| / scale_j.
+template <class Vec, class Magnitudes>
+double relative_change(const Vec& coarse, const Vec& fine, const Magnitudes& scale) {
+    double change = 0.0;
+    for (std::size_t j = 0; j < coarse.size(); ++j)
+        change = std::max(change, std::abs(fine[j] - coarse[j]) / scale[j]);
+    return change;
+}
+
+// Components below this fraction of the largest are controlled against that floor by the
+// Clenshaw-Curtis path: an in-plane force of 1e-4 of the thrust needs no five digits of its own.
+inline constexpr double disk_scale_floor = 0.1;
 
 // A component whose magnitude is below 1e-8 of the largest one is zero by symmetry or negligible:
 // its error is measured against that floor, so that round-off cannot drive the refinement.
@@ -121,64 +167,135 @@ auto integrate_simpson(F&& f, double a, double b, double tolerance, int fixed_pa
     return total;
 }
 
-// Trapezoidal rule over one period [0, 2 pi) with point doubling until every component has
-// converged (or with exactly fixed_points points).
-template <class F>
-auto integrate_periodic(F&& f, double tolerance, int fixed_points, IntegrationReport& report) {
-    constexpr double two_pi = 2.0 * std::numbers::pi;
-    int n = fixed_points > 0 ? fixed_points : detail::initial_panels;
-    auto sum = f(0.0);
-    auto abs_sum = magnitude(sum);
+// Clenshaw-Curtis over [0, 1] of f: double -> Vec, doubling the intervals until the estimated
+// error (DoublingErrorEstimate) of every component j is within tolerance * scale_j (scale: the
+// integral of |f_j| when null). Past the last level the interval is handed to adaptive Simpson.
+template <class F, class Scale = void>
+auto integrate_clenshaw_curtis(F&& f, double tolerance, IntegrationReport& report,
+                               const Scale* scale = nullptr) {
+    using Vec = std::decay_t<decltype(f(0.0))>;
+    std::vector<Vec> values;
+    for (const double t : clenshaw_curtis_rule(0).nodes)
+        values.push_back(f(t));
+    const auto weighted = [&](const ClenshawCurtisRule& rule) {
+        auto sum = zero_like(values[0]);
+        auto l1 = magnitude(sum);
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            sum = sum + rule.weights[i] * values[i];
+            l1 = l1 + rule.weights[i] * magnitude(values[i]);
+        }
+        return std::pair{sum, detail::with_floor(l1)};
+    };
+    auto previous = weighted(clenshaw_curtis_rule(0)).first;
+    detail::DoublingErrorEstimate error_of;
+    for (int level = 1; level < clenshaw_curtis_levels; ++level) {
+        const auto& rule = clenshaw_curtis_rule(level);
+        std::vector<Vec> finer(rule.nodes.size());
+        for (std::size_t i = 0; i < finer.size(); ++i)
+            finer[i] = i % 2 == 0 ? std::move(values[i / 2]) : f(rule.nodes[i]);
+        values = std::move(finer);
+        const auto [sum, l1] = weighted(rule);
+        const double change = scale ? detail::relative_change(previous, sum, *scale)
+                                    : detail::relative_change(previous, sum, l1);
+        if (error_of(change) <= tolerance) return sum;
+        previous = sum;
+    }
+    return integrate_simpson(f, 0.0, 1.0, tolerance, 0, report);
+}
+
+// The integral over one ring, gamma in [0, 2 pi), of a periodic f whose azimuths gamma_c + delta
+// and gamma_c - delta see the same flow, given as the folded integrand
+// pair(delta) = f(gamma_c + delta) + f(gamma_c - delta), delta in [0, pi]:
+// int_0^2pi f dgamma = int_0^pi pair ddelta. pair is even and 2 pi-periodic, so the trapezoidal
+// rule on [0, pi] (end points halved) is the periodic trapezoidal rule of f at half the cost.
+// The error of component j is held within tolerance * scale_j (scale: the ring's integral of
+// |f_j| when null).
+template <class Pair, class Scale = void>
+auto integrate_ring(Pair&& pair, const IntegrationSettings& settings, IntegrationReport& report,
+                    const Scale* scale = nullptr) {
+    constexpr double pi = std::numbers::pi;
+    if (settings.azimuth_rule == AzimuthRule::adaptive_simpson &&
+        settings.fixed_azimuth_points == 0) {
+        return integrate_simpson(pair, 0.0, pi, settings.tolerance, 0, report);
+    }
+    int n = settings.fixed_azimuth_points > 0 ? (settings.fixed_azimuth_points + 1) / 2
+                                              : detail::first_folded_intervals;
+    const auto first = pair(0.0), last = pair(pi);
+    auto sum = 0.5 * (first + last);
+    auto abs_sum = 0.5 * (magnitude(first) + magnitude(last));
     for (int k = 1; k < n; ++k) {
-        const auto v = f(two_pi * k / n);
+        const auto v = pair(pi * k / n);
         sum = sum + v;
         abs_sum = abs_sum + magnitude(v);
     }
-    if (fixed_points > 0) return (two_pi / n) * sum;
+    if (settings.fixed_azimuth_points > 0) return (pi / n) * sum;
+    detail::DoublingErrorEstimate error_of;
     while (true) {
         auto added = zero_like(sum);
         auto abs_added = magnitude(added);
         for (int k = 0; k < n; ++k) {
-            const auto v = f(two_pi * (k + 0.5) / n);
+            const auto v = pair(pi * (k + 0.5) / n);
             added = added + v;
             abs_added = abs_added + magnitude(v);
         }
-        const auto coarse = (two_pi / n) * sum;
+        const auto coarse = (pi / n) * sum;
         sum = sum + added;
         abs_sum = abs_sum + abs_added;
         n *= 2;
-        const auto fine = (two_pi / n) * sum;
-        if (detail::accepted(coarse, fine, 1.0, detail::with_floor((two_pi / n) * abs_sum),
-                             tolerance, 1.0)) {
-            return fine;
-        }
-        if (n >= detail::max_azimuth_points)
-            return integrate_simpson(f, 0.0, two_pi, tolerance, 0, report);
+        const auto fine = (pi / n) * sum;
+        const double change =
+            scale ? detail::relative_change(coarse, fine, *scale)
+                  : detail::relative_change(coarse, fine, detail::with_floor((pi / n) * abs_sum));
+        if (error_of(change) <= settings.tolerance) return fine;
+        if (2 * n >= detail::max_azimuth_points)
+            return integrate_simpson(pair, 0.0, pi, settings.tolerance, 0, report);
     }
 }
 
-// The integral over one ring, gamma in [0, 2 pi), by the rule the settings name.
-template <class Ring>
-auto integrate_ring(Ring&& ring, const IntegrationSettings& settings, IntegrationReport& report) {
-    if (settings.azimuth_rule == AzimuthRule::adaptive_simpson &&
-        settings.fixed_azimuth_points == 0) {
-        return integrate_simpson(ring, 0.0, 2.0 * std::numbers::pi, settings.tolerance, 0, report);
-    }
-    return integrate_periodic(ring, settings.tolerance, settings.fixed_azimuth_points, report);
-}
-
-// The integral over the blade, x = r/R in [x_hub, 1], of ring_integral(x). The loading falls to
-// zero at the tip like sqrt(1 - x) (F ~ sqrt(f), eq. 2.32); with x = 1 - (1 - x_hub)(1 - t)^2
-// the integrand in t is smooth there, and Simpson's rule needs no deep refinement at the tip.
+// The integral over the blade, x = r/R in [x_hub, 1], of ring_integral(x, settings, scale), the
+// ring's integral over gamma under those settings, its error held within tolerance * scale_j
+// (scale null: relative to the ring's own magnitude). The loading falls to zero at the tip like
+// sqrt(1 - x) (F ~ sqrt(f), eq. 2.32); with x = 1 - (1 - x_hub)(1 - t)^2 the integrand in t is
+// smooth there, and neither rule needs deep refinement at the tip.
+//
+// Clenshaw-Curtis path: a pilot pass (the first level, with rings of 8 azimuths) measures each
+// component's magnitude over the disk, S_j = int |ring_j| dt (floored at disk_scale_floor of
+// the largest); every ring and the radial rule then get the same absolute allowance, half of
+// tol * S_j each, so that the rings near the hub, which carry little of the load, are resolved
+// only as far as the total needs.
 template <class RingIntegral>
 auto integrate_over_radius(RingIntegral&& ring_integral, double x_hub,
                            const IntegrationSettings& settings, IntegrationReport& report) {
+    const auto x_of = [&](double t) { return 1.0 - (1.0 - x_hub) * (1.0 - t) * (1.0 - t); };
+    const auto jacobian = [&](double t) { return 2.0 * (1.0 - x_hub) * (1.0 - t); };
+    if (settings.radial_rule != RadialRule::clenshaw_curtis || settings.fixed_radial_panels > 0) {
+        const auto over_t = [&](double t) {
+            return jacobian(t) * ring_integral(x_of(t), settings, nullptr);
+        };
+        return integrate_simpson(over_t, 0.0, 1.0, settings.tolerance, settings.fixed_radial_panels,
+                                 report);
+    }
+    IntegrationSettings pilot_settings = settings;
+    pilot_settings.fixed_azimuth_points = 8;
+    using Vec = std::decay_t<decltype(ring_integral(0.0, settings, nullptr))>;
+    std::optional<decltype(magnitude(std::declval<Vec>()))> scale;
+    const auto& pilot = clenshaw_curtis_rule(0);
+    for (std::size_t i = 0; i < pilot.nodes.size(); ++i) {
+        const double t = pilot.nodes[i];
+        const auto m = (pilot.weights[i] * jacobian(t)) *
+                       magnitude(ring_integral(x_of(t), pilot_settings, nullptr));
+        scale = scale ? *scale + m : m;
+    }
+    const double largest = *std::max_element(scale->begin(), scale->end());
+    for (auto& v : *scale)
+        v = std::max({v, detail::disk_scale_floor * largest, 1e-300});
+    IntegrationSettings half = settings;
+    half.tolerance = 0.5 * settings.tolerance;
+    const auto ring_scale = (1.0 / (1.0 - x_hub)) * *scale; // per unit t, for a ring
     const auto over_t = [&](double t) {
-        const double x = 1.0 - (1.0 - x_hub) * (1.0 - t) * (1.0 - t);
-        return (2.0 * (1.0 - x_hub) * (1.0 - t)) * ring_integral(x);
+        return jacobian(t) * ring_integral(x_of(t), half, &ring_scale);
     };
-    return integrate_simpson(over_t, 0.0, 1.0, settings.tolerance, settings.fixed_radial_panels,
-                             report);
+    return integrate_clenshaw_curtis(over_t, half.tolerance, report, &*scale);
 }
 
 } // namespace propload

@@ -26,8 +26,14 @@ SectionCoefficients Polar::at(double alpha_b_rad) const {
         else if (alpha < lift_.front_x())
             alpha += pi;
     }
-    const auto lift = lift_.value_and_slope(alpha);
-    const auto drag = drag_.value_and_slope(alpha);
+    if (!(alpha > lift_.front_x()) || !(alpha < lift_.back_x())) {
+        const auto lift = lift_.value_and_slope(alpha);
+        const auto drag = drag_.value_and_slope(alpha);
+        return {lift.value, drag.value, lift.slope, drag.slope};
+    }
+    const std::size_t i = lift_.cell(alpha); // lift and drag share the angles of the table
+    const auto lift = lift_.value_and_slope_in_cell(i, alpha);
+    const auto drag = drag_.value_and_slope_in_cell(i, alpha);
     return {lift.value, drag.value, lift.slope, drag.slope};
 }
 

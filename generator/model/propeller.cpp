@@ -3,6 +3,7 @@
 #include "theodorsen.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 
 namespace propload {
@@ -71,6 +72,11 @@ SectionInflow Propeller::inflow(const OperatingPoint& op, double radius_ratio, d
                           cb * std::sin(op.alpha_rad) * std::cos(gamma_rad))}; // eq. 2.46
 }
 
+double Propeller::cross_flow_azimuth(const OperatingPoint& op) {
+    // lambda (sin(beta) sin(gamma) - cos(beta) sin(alpha) cos(gamma)) of eq. 2.46
+    return std::atan2(std::sin(op.beta_rad), -std::cos(op.beta_rad) * std::sin(op.alpha_rad));
+}
+
 SteadyResult Propeller::steady(const OperatingPoint& op, const SteadyOptions& options,
                                std::vector<SectionRecord>* sections) const {
     SteadyResult result;
@@ -78,36 +84,57 @@ SteadyResult Propeller::steady(const OperatingPoint& op, const SteadyOptions& op
     const double R = geometry_.tip_radius_m;
     const double x_hub = geometry_.hub_radius_m / R;
 
-    const auto solve_at = [&](const SectionGeometry& g, const AirfoilSet::AtRadius& airfoil,
-                              double gamma) {
-        const auto solution = solve_section(g, airfoil, inflow(op, g.radius_ratio, gamma));
+    const bool need_lag = options.phase_lag || sections != nullptr;
+    // The loads of one solved section at the azimuths in `azimuths` (one, or the pair
+    // gamma_c +- delta that see the same flow).
+    const auto loads_at = [&](const SectionGeometry& g, const AirfoilSet::AtRadius& airfoil,
+                              std::initializer_list<double> azimuths) {
+        const auto solution =
+            solve_section(g, airfoil, inflow(op, g.radius_ratio, *azimuths.begin()));
         count(result.counts, solution.status);
-        const double lag = phase_lag_rad(g, solution.equations);
-        if (sections) {
-            const auto& e = solution.equations;
-            sections->push_back({g.radius_ratio * R, gamma, e.lambda_a, e.lambda_r, e.phi,
-                                 e.alpha_b, e.tip_loss.factor, e.ct, e.cq, lag, solution.status});
+        const double lag = need_lag ? phase_lag_rad(g, solution.equations) : 0.0;
+        LoadVector<double> sum{};
+        for (const double gamma : azimuths) {
+            if (sections) {
+                const auto& e = solution.equations;
+                sections->push_back({g.radius_ratio * R, gamma, e.lambda_a, e.lambda_r, e.phi,
+                                     e.alpha_b, e.tip_loss.factor, e.ct, e.cq, lag,
+                                     solution.status});
+            }
+            sum = sum +
+                  elemental_loads(g, solution.equations, options.phase_lag ? gamma + lag : gamma);
         }
-        return elemental_loads(g, solution.equations, options.phase_lag ? gamma + lag : gamma);
+        return sum;
     };
 
     if (axisymmetric(op)) {
         // All azimuths see the same flow: the ring integral is 2 pi times the thrust and torque
         // terms, and the in-plane terms integrate to zero exactly.
-        const auto ring = [&](double x) {
-            const auto g = section_geometry(x, op.pitch_rad);
-            const auto airfoil = airfoil_at(x);
-            const auto e = solve_at(g, airfoil, 0.0);
+        const auto ring = [&](double x, const IntegrationSettings&, const LoadVector<double>*) {
+            const auto e = loads_at(section_geometry(x, op.pitch_rad), airfoil_at(x), {0.0});
             return LoadVector<double>{2.0 * pi * e[0], 0.0, 0.0, 2.0 * pi * e[3], 0.0, 0.0};
         };
         result.coefficients = integrate_over_radius(ring, x_hub, options.integration, report);
     } else {
-        const auto make_ring = [&](double x) {
-            return [&, g = section_geometry(x, op.pitch_rad),
-                    airfoil = airfoil_at(x)](double gamma) { return solve_at(g, airfoil, gamma); };
-        };
-        const auto ring_integral = [&](double x) {
-            return integrate_ring(make_ring(x), options.integration, report);
+        const double gamma_c = cross_flow_azimuth(op);
+        const auto ring_integral = [&](double x, const IntegrationSettings& ring_settings,
+                                       const LoadVector<double>* scale) {
+            const auto g = section_geometry(x, op.pitch_rad);
+            const auto airfoil = airfoil_at(x);
+            // A fixed rule keeps its nodes at gamma = 2 pi k / N whatever the flow direction (so
+            // that finite differences across operating points see the same nodes), and then
+            // the two azimuths of a pair need a solve each.
+            const bool fixed_nodes = ring_settings.fixed_azimuth_points > 0;
+            const double anchor = fixed_nodes ? 0.0 : gamma_c;
+            const auto pair = [&](double delta) {
+                if (delta == 0.0 || delta == pi) // the pair is one azimuth, counted twice
+                    return 2.0 * loads_at(g, airfoil, {anchor + delta});
+                if (fixed_nodes)
+                    return loads_at(g, airfoil, {anchor + delta}) +
+                           loads_at(g, airfoil, {anchor - delta});
+                return loads_at(g, airfoil, {anchor + delta, anchor - delta});
+            };
+            return integrate_ring(pair, ring_settings, report, scale);
         };
         result.coefficients =
             integrate_over_radius(ring_integral, x_hub, options.integration, report);

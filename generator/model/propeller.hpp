@@ -76,6 +76,10 @@ class Propeller {
     // Section geometry and inflow at x = r/R and azimuth gamma (eqs. 2.45, 2.46).
     SectionGeometry section_geometry(double radius_ratio, double pitch_rad) const;
     static SectionInflow inflow(const OperatingPoint& op, double radius_ratio, double gamma_rad);
+    // The azimuth gamma_c of the largest tangential inflow deficit: eq. 2.46 reads
+    // lambda_t = x + lambda_c cos(gamma - gamma_c), so the azimuths gamma_c +- delta see the same
+    // flow and share one section solution.
+    static double cross_flow_azimuth(const OperatingPoint& op);
 
     // Steady phase lag (sec. 2.6) of a solved section: -arg(i k/2 + C(k)) with k = c/(2 lambda_p R)
     // (eqs. 2.81-2.82); positive for a lag in the sense of rotation.

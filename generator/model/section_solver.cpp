@@ -11,8 +11,6 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double scan_step = pi / 180.0;
 constexpr double trivial_tolerance = 1e-12; // eq. 3.2 on lambda_p^2
-constexpr double residual_tolerance = 1e-13;
-constexpr int max_newton_iterations = 30;
 
 // The one-unknown residual in phi and what follows from it.
 class PhiResidual {
@@ -22,21 +20,34 @@ class PhiResidual {
 
     struct Value {
         double residual;  // R(phi) = lambda_x B - lambda_t A
+        double slope;     // dR/dphi
         double alignment; // lambda_x A + lambda_t B, > 0 for a valid solution
         double lambda_p;  // |sin phi| F (lambda_x A + lambda_t B) / (A^2 + B^2)
     };
     Value operator()(double phi) const {
         const double s = std::sin(phi), c = std::cos(phi);
+        const double abs_s = std::abs(s), sign_s = s < 0.0 ? -1.0 : 1.0;
         const auto coeff = airfoil_.at(geometry_.theta_rad - phi);
         const double ct = coeff.lift * c - coeff.drag * s;
         const double cq = coeff.lift * s + coeff.drag * c;
-        const double F = prandtl_tip_loss(geometry_.tip_loss_exponent_scale, phi).factor;
-        const double A = std::abs(s) * s * F - 0.25 * geometry_.solidity * ct;
-        const double B = std::abs(s) * c * F + 0.25 * geometry_.solidity * cq;
+        const auto tip = prandtl_tip_loss(geometry_.tip_loss_exponent_scale, phi);
+        const double F = tip.factor;
+        const double quarter_sigma = 0.25 * geometry_.solidity;
+        const double A = abs_s * s * F - quarter_sigma * ct;
+        const double B = abs_s * c * F + quarter_sigma * cq;
+        // d/dphi, with d alpha_b = -d phi: d cL = -cL' d phi, d cD = -cD' d phi
+        const double dct =
+            -coeff.lift_slope * c - coeff.lift * s + coeff.drag_slope * s - coeff.drag * c;
+        const double dcq =
+            -coeff.lift_slope * s + coeff.lift * c - coeff.drag_slope * c - coeff.drag * s;
+        const double dA = 2.0 * abs_s * c * F + abs_s * s * tip.slope - quarter_sigma * dct;
+        const double dB =
+            sign_s * (c * c - s * s) * F + abs_s * c * tip.slope + quarter_sigma * dcq;
         const double alignment = inflow_.axial * A + inflow_.tangential * B;
         const double norm = A * A + B * B;
-        return {inflow_.axial * B - inflow_.tangential * A, alignment,
-                norm > 0.0 ? std::abs(s) * F * alignment / norm : 0.0};
+        return {inflow_.axial * B - inflow_.tangential * A,
+                inflow_.axial * dB - inflow_.tangential * dA, alignment,
+                norm > 0.0 ? abs_s * F * alignment / norm : 0.0};
     }
 
     bool valid(const Value& v) const {
@@ -61,61 +72,33 @@ struct Bracket {
     double residual_lo, residual_hi;
 };
 
-// Illinois variant of regula falsi: superlinear, and never leaves the bracket.
-double refine_root(const PhiResidual& residual, Bracket b) {
-    if (b.residual_lo == 0.0) return b.lo;
-    if (b.residual_hi == 0.0) return b.hi;
-    int side = 0;
-    for (int i = 0; i < 200 && std::abs(b.hi - b.lo) > 1e-15; ++i) {
-        const double x = b.hi - b.residual_hi * (b.hi - b.lo) / (b.residual_hi - b.residual_lo);
-        const double fx = residual(x).residual;
-        if (fx == 0.0) return x;
-        if ((fx > 0.0) == (b.residual_hi > 0.0)) {
-            b.hi = x;
-            b.residual_hi = fx;
-            if (side == +1) b.residual_lo *= 0.5;
-            side = +1;
-        } else {
-            b.lo = x;
-            b.residual_lo = fx;
-            if (side == -1) b.residual_hi *= 0.5;
-            side = -1;
-        }
-    }
-    return 0.5 * (b.lo + b.hi);
-}
+struct Root {
+    double phi;
+    bool newton; // every step was a Newton step inside the bracket
+};
 
-double residual_norm(const SectionEquations& eq) {
-    return std::hypot(eq.f1, eq.f2);
-}
-
-// Algorithm 1 without its restarts (the bracket replaces them): Newton steps with the analytic
-// Jacobian (appendix A) and Armijo's rule, eq. 3.1.
-std::optional<SectionEquations> newton(const SectionGeometry& geometry,
-                                       const AirfoilSet::AtRadius& airfoil, SectionInflow inflow,
-                                       SectionEquations eq, int& iterations) {
-    constexpr double kappa = 1e-4;
-    constexpr double min_step = 1.0 / 1024.0;
-    for (iterations = 0; iterations < max_newton_iterations; ++iterations) {
-        const double norm = residual_norm(eq);
-        if (norm < residual_tolerance) return eq;
-        const auto jac = residual_partials(eq, geometry, 1.0).d;
-        const double det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
-        if (!(std::abs(det) > 0.0)) return std::nullopt;
-        const double da = -(jac[1][1] * eq.f1 - jac[0][1] * eq.f2) / det;
-        const double dr = -(-jac[1][0] * eq.f1 + jac[0][0] * eq.f2) / det;
-        double step = 1.0;
-        SectionEquations next = evaluate_section_equations(geometry, airfoil, inflow,
-                                                           eq.lambda_a + da, eq.lambda_r + dr);
-        while (residual_norm(next) > (1.0 - kappa * step) * norm && step > min_step) {
-            step *= 0.5;
-            next = evaluate_section_equations(geometry, airfoil, inflow, eq.lambda_a + step * da,
-                                              eq.lambda_r + step * dr);
+// Newton's method on R(phi) inside a bracket, safeguarded: a step that would leave the bracket is
+// replaced by bisection (as in Numerical Recipes' rtsafe), so the root is found whatever the
+// shape of R; the bracket shrinks around it at every step.
+Root refine_root(const PhiResidual& residual, Bracket b) {
+    if (b.residual_lo == 0.0) return {b.lo, true};
+    if (b.residual_hi == 0.0) return {b.hi, true};
+    const bool positive_at_hi = b.residual_hi > 0.0;
+    double phi = b.hi - b.residual_hi * (b.hi - b.lo) / (b.residual_hi - b.residual_lo);
+    bool newton_only = true;
+    for (int i = 0; i < 100; ++i) {
+        const auto v = residual(phi);
+        if (v.residual == 0.0) return {phi, newton_only};
+        ((v.residual > 0.0) == positive_at_hi ? b.hi : b.lo) = phi;
+        double next = v.slope != 0.0 ? phi - v.residual / v.slope : b.lo - 1.0;
+        if (!(next > b.lo && next < b.hi)) {
+            next = 0.5 * (b.lo + b.hi);
+            newton_only = false;
         }
-        if (next.lambda_p_sq < trivial_tolerance) return std::nullopt; // trivial solution, eq. 3.2
-        eq = next;
+        if (std::abs(next - phi) <= 1e-14 || b.hi - b.lo <= 1e-15) return {next, newton_only};
+        phi = next;
     }
-    return residual_norm(eq) < residual_tolerance * 1e3 ? std::optional(eq) : std::nullopt;
+    return {0.5 * (b.lo + b.hi), false};
 }
 
 bool sign_change(double a, double b) {
@@ -131,15 +114,14 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     if (no_flow || geometry.tip_loss_exponent_scale <= 0.0) {
         return {
             evaluate_section_equations(geometry, airfoil, inflow, -inflow.axial, inflow.tangential),
-            SectionStatus::no_flow, 0};
+            SectionStatus::no_flow};
     }
     const double phi0 = std::atan2(inflow.axial, inflow.tangential);
     double previous[2] = {residual(phi0).residual, 0.0};
     previous[1] = previous[0];
     constexpr int steps = 180;
     for (int k = 1; k <= steps; ++k) {
-        std::optional<Bracket> found;
-        double found_distance = 0.0;
+        std::optional<Root> found;
         for (int side = 0; side < 2; ++side) {
             const double direction = side == 0 ? 1.0 : -1.0;
             const double a = phi0 + direction * (k - 1) * scan_step;
@@ -148,29 +130,17 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             const double ra = previous[side];
             previous[side] = rb;
             if (!sign_change(ra, rb)) continue;
-            const Bracket bracket = a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra};
-            const double root = refine_root(residual, bracket);
-            if (!residual.valid(residual(root))) continue;
-            const double distance = std::abs(root - phi0);
-            if (!found || distance < found_distance) {
-                found = bracket;
-                found_distance = distance;
-            }
+            const Root root =
+                refine_root(residual, a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra});
+            if (!residual.valid(residual(root.phi))) continue;
+            if (!found || std::abs(root.phi - phi0) < std::abs(found->phi - phi0)) found = root;
         }
-        if (!found) continue;
-        // Newton from the middle of the bracket; accept it only inside the bracket.
-        const double mid = 0.5 * (found->lo + found->hi);
-        int iterations = 0;
-        const auto start = residual.state(mid, residual(mid).lambda_p);
-        if (auto eq = newton(geometry, airfoil, inflow, start, iterations);
-            eq && std::abs(std::remainder(eq->phi - mid, 2.0 * pi)) <= 0.5 * scan_step + 1e-12) {
-            return {*eq, SectionStatus::newton, iterations};
+        if (found) {
+            return {residual.state(found->phi, residual(found->phi).lambda_p),
+                    found->newton ? SectionStatus::newton : SectionStatus::fallback};
         }
-        const double root = refine_root(residual, *found);
-        return {residual.state(root, residual(root).lambda_p), SectionStatus::fallback, iterations};
     }
-    return {evaluate_section_equations(geometry, airfoil, inflow, 0.0, 0.0), SectionStatus::failed,
-            0};
+    return {evaluate_section_equations(geometry, airfoil, inflow, 0.0, 0.0), SectionStatus::failed};
 }
 
 int count_section_solutions(const SectionGeometry& geometry, const AirfoilSet::AtRadius& airfoil,
@@ -186,7 +156,7 @@ int count_section_solutions(const SectionGeometry& geometry, const AirfoilSet::A
         const double rb = residual(b).residual;
         if (sign_change(ra, rb) && rb != 0.0) {
             const double root =
-                refine_root(residual, a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra});
+                refine_root(residual, a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra}).phi;
             if (residual.valid(residual(root))) ++count;
         }
         a = b;

@@ -15,17 +15,19 @@
 // induced state, found by stepping outwards from phi0 in 1 deg steps on both sides (the + side
 // first at equal distance). Solutions closer to each other than the step are not resolved.
 //
-// In the bracket so found, Newton's method with the analytic Jacobian (appendix A) and Armijo
-// line search (Algorithm 1, kappa = 1e-4) polishes the solution; its trivial-solution check
-// (eq. 3.2) and a step out of the bracket send the section to the fallback, a bracketed
-// Illinois root search on R(phi), which cannot fail once a bracket exists.
+// In each bracket so found, Newton's method on R(phi) (dR/dphi from the polar slopes and dF/dphi
+// of appendix A) converges to the root; a step that would leave the bracket is replaced by
+// bisection, so the search cannot fail once a bracket exists. The section counts as solved by
+// Newton when no bisection was needed, by the fallback otherwise. The root in phi is the exact
+// solution of eqs. 2.50-2.51 (lambda_a, lambda_r follow from phi and lambda_p), and replaces the
+// thesis's two-unknown Newton iteration (Algorithm 1), which is no longer needed to polish it.
 #include "section_equations.hpp"
 
 namespace propload {
 
 enum class SectionStatus {
-    newton,   // Newton converged inside the bracket
-    fallback, // the bracketed one-unknown search gave the solution
+    newton,   // Newton on R(phi) converged inside the bracket, no bisection step
+    fallback, // bisection steps were needed inside the bracket
     no_flow,  // lambda_x = lambda_t = 0 or the tip (F = 0): zero loading by definition
     failed,   // no valid solution exists on the whole circle of phi
 };
@@ -33,7 +35,6 @@ enum class SectionStatus {
 struct SectionSolution {
     SectionEquations equations; // at the solution: phi, alpha_b, F, ct, cq, lambda_a, lambda_r
     SectionStatus status;
-    int newton_iterations;
 };
 
 SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet::AtRadius& airfoil,

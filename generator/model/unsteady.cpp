@@ -3,6 +3,7 @@
 #include "theodorsen.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <optional>
 
@@ -64,38 +65,54 @@ UnsteadyResult unsteady_derivatives(const Propeller& propeller, const OperatingP
     const bool axisymmetric = op.alpha_rad == 0.0 && op.beta_rad == 0.0;
     IntegrationReport report;
 
-    const auto make_ring = [&](double x) {
-        const auto g = propeller.section_geometry(x, op.pitch_rad);
-        auto airfoil = propeller.airfoil_at(x);
-        // In axial flow every azimuth has the same steady solution: solve it once per ring.
-        std::optional<SectionSolution> shared;
-        if (axisymmetric) {
-            shared = solve_section(g, airfoil, Propeller::inflow(op, x, 0.0));
-            ++result.counts.sections;
-            if (shared->status == SectionStatus::failed) ++result.counts.failed;
-        }
-        return [&, x, g, airfoil = std::move(airfoil), shared](double gamma) {
-            SectionSolution solution =
-                shared ? *shared : solve_section(g, airfoil, Propeller::inflow(op, x, gamma));
-            if (!shared) {
-                ++result.counts.sections;
-                if (solution.status == SectionStatus::fallback) ++result.counts.fallback;
-                if (solution.status == SectionStatus::failed) ++result.counts.failed;
-            }
+    const double gamma_c = Propeller::cross_flow_azimuth(op);
+    // The derivatives of one section, solved once, at the azimuths that share its flow (one, the
+    // pair gamma_c +- delta, or in axial flow every azimuth), summed.
+    const auto derivatives_at = [&](const SectionGeometry& g, const SectionSolution& solution,
+                                    std::initializer_list<double> azimuths) {
+        std::vector<Complex> values(load_component_count * nf);
+        for (const double gamma : azimuths) {
             const auto d_inflow = inflow_derivative(op, wrt, gamma);
-            std::vector<Complex> values(load_component_count * nf);
             for (std::size_t f = 0; f < nf; ++f) {
                 const auto d =
                     section_derivative(g, solution.equations, d_inflow, gamma, frequencies[f]);
-                std::copy(d.begin(), d.end(),
-                          values.begin() + static_cast<long>(f * load_component_count));
+                for (std::size_t j = 0; j < load_component_count; ++j)
+                    values[f * load_component_count + j] += d[j];
             }
-            return values;
-        };
+        }
+        return values;
     };
-    const auto total = integrate_over_radius(
-        [&](double x) { return integrate_ring(make_ring(x), options.integration, report); }, x_hub,
-        options.integration, report);
+    const auto solve = [&](const SectionGeometry& g, const AirfoilSet::AtRadius& airfoil,
+                           double gamma) {
+        auto solution = solve_section(g, airfoil, Propeller::inflow(op, g.radius_ratio, gamma));
+        ++result.counts.sections;
+        if (solution.status == SectionStatus::fallback) ++result.counts.fallback;
+        if (solution.status == SectionStatus::failed) ++result.counts.failed;
+        return solution;
+    };
+    const auto ring_integral = [&](double x, const IntegrationSettings& ring_settings,
+                                   const std::vector<double>* scale) {
+        const auto g = propeller.section_geometry(x, op.pitch_rad);
+        const auto airfoil = propeller.airfoil_at(x);
+        // In axial flow every azimuth has the same steady solution: solve it once per ring.
+        std::optional<SectionSolution> shared;
+        if (axisymmetric) shared = solve(g, airfoil, 0.0);
+        // A fixed rule keeps its nodes at gamma = 2 pi k / N (Propeller::steady does the same).
+        const bool fixed_nodes = ring_settings.fixed_azimuth_points > 0;
+        const double anchor = fixed_nodes ? 0.0 : gamma_c;
+        const auto pair = [&](double delta) {
+            const double plus = anchor + delta, minus = anchor - delta;
+            const auto solution = shared ? *shared : solve(g, airfoil, plus);
+            if (delta == 0.0 || delta == pi) // the pair is one azimuth, counted twice
+                return 2.0 * derivatives_at(g, solution, {plus});
+            if (fixed_nodes && !shared)
+                return derivatives_at(g, solution, {plus}) +
+                       derivatives_at(g, solve(g, airfoil, minus), {minus});
+            return derivatives_at(g, solution, {plus, minus});
+        };
+        return integrate_ring(pair, ring_settings, report, scale);
+    };
+    const auto total = integrate_over_radius(ring_integral, x_hub, options.integration, report);
     result.integration_converged = report.converged;
     for (std::size_t f = 0; f < nf; ++f) {
         LoadVector<Complex> d{};
