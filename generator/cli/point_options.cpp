@@ -35,8 +35,11 @@ void add_point_options(po::options_description& options, PointArguments& args) {
         "beta-deg", po::value(&args.beta_deg)->default_value("0"),
         "sideslip beta, deg")("tol", po::value(&args.tolerance)->default_value(1e-5),
                               "integration tolerance, relative per component")(
-        "azimuth-rule", po::value(&args.azimuth_rule)->default_value("periodic"),
-        "integration over the azimuth: periodic (trapezoid) or simpson (adaptive, as the thesis)")(
+        "quadrature", po::value(&args.quadrature)->default_value("clenshaw-curtis"),
+        "clenshaw-curtis (in r; periodic trapezoid in gamma) or adaptive-simpson (in r and "
+        "gamma, as the thesis)")(
+        "azimuth-rule", po::value(&args.azimuth_rule),
+        "override the rule in gamma: periodic (trapezoid) or simpson (adaptive)")(
         "phase-lag", po::bool_switch(&args.phase_lag),
         "apply the steady phase lag of the in-plane loads (sec. 2.6)")(
         "json", po::bool_switch(&args.json), "print one JSON object");
@@ -69,11 +72,21 @@ SteadyOptions steady_options(const PointArguments& args) {
     if (!(args.tolerance > 0.0 && args.tolerance < 0.1))
         throw InputError("--tol must lie in (0, 0.1)");
     options.integration.tolerance = args.tolerance;
+    if (args.quadrature == "clenshaw-curtis") {
+        options.integration.radial_rule = RadialRule::clenshaw_curtis;
+        options.integration.azimuth_rule = AzimuthRule::periodic_trapezoid;
+    } else if (args.quadrature == "adaptive-simpson") {
+        options.integration.radial_rule = RadialRule::adaptive_simpson;
+        options.integration.azimuth_rule = AzimuthRule::adaptive_simpson;
+    } else {
+        throw InputError("--quadrature must be 'clenshaw-curtis' or 'adaptive-simpson', not '" +
+                         args.quadrature + "'");
+    }
     if (args.azimuth_rule == "periodic")
         options.integration.azimuth_rule = AzimuthRule::periodic_trapezoid;
     else if (args.azimuth_rule == "simpson")
         options.integration.azimuth_rule = AzimuthRule::adaptive_simpson;
-    else
+    else if (!args.azimuth_rule.empty())
         throw InputError("--azimuth-rule must be 'periodic' or 'simpson', not '" +
                          args.azimuth_rule + "'");
     options.phase_lag = args.phase_lag;

@@ -16,13 +16,14 @@ struct PointArguments {
     std::string pitch_deg, beta75_deg;
     std::string alpha_deg = "0", beta_deg = "0";
     double tolerance = 1e-5;
-    std::string azimuth_rule = "periodic";
+    std::string quadrature = "clenshaw-curtis";
+    std::string azimuth_rule; // empty: the quadrature's own
     bool phase_lag = false;
     bool json = false;
 };
 
-// Adds --case --J --pitch-deg --beta75-deg --alpha-deg --beta-deg --tol --azimuth-rule
-// --phase-lag --json.
+// Adds --case --J --pitch-deg --beta75-deg --alpha-deg --beta-deg --tol --quadrature
+// --azimuth-rule --phase-lag --json.
 void add_point_options(boost::program_options::options_description& options, PointArguments& args);
 
 // Parses argv after the command name; prints help and returns false on --help.

@@ -19,17 +19,21 @@ int run_eval(int argc, char** argv) {
     std::string sections_path;
     po::options_description options("propload eval");
     add_point_options(options, args);
+    bool census = false;
     options.add_options()("sections", po::value(&sections_path),
-                          "write the solved sections to this CSV file");
+                          "write the solved sections to this CSV file")(
+        "census", po::bool_switch(&census),
+        "count the disk area where a section admits several solutions (24 x 36 sections, 360 "
+        "residuals each)");
     if (!parse_command_line(argc, argv, options,
                             "usage: propload eval --case FILE --J X (--pitch-deg X | --beta75-deg "
                             "X) [--alpha-deg X] "
-                            "[--beta-deg X] [--json] [--sections OUT.csv]")) {
+                            "[--beta-deg X] [--json] [--sections OUT.csv] [--census]")) {
         return exit_ok;
     }
     const auto axes = point_axes(args, false);
     auto options_steady = steady_options(args);
-    options_steady.count_multiple_solutions = true;
+    options_steady.count_multiple_solutions = census;
     const auto case_file = read_case_file(args.case_path);
     const auto& propeller = case_file.propeller;
     const OperatingPoint op = single_point(propeller, axes);

@@ -1,3 +1,4 @@
+#include <cmath>
 #include "steady_output.hpp"
 #include "../model/angle.hpp"
 
@@ -47,7 +48,8 @@ JsonObject steady_json(const PointLabel& point, const SteadyResult& result) {
         .integer("fallback_sections", result.counts.fallback)
         .integer("failed_sections", result.counts.failed)
         .boolean("integration_converged", result.integration_converged)
-        .number("multiple_solutions", result.multiple_solutions_fraction);
+        .number("multiple_solutions", // null unless the census ran (eval --census)
+                result.multiple_solutions_fraction.value_or(std::nan("")));
     return json;
 }
 
@@ -84,14 +86,17 @@ std::string steady_text(const std::string& name, const PointLabel& point,
     std::snprintf(line, sizeof line, "CT   % .6f\nCP   % .6f\neta  % .6f\n", result.ct, result.cp,
                   result.efficiency);
     out << line;
-    std::snprintf(
-        line, sizeof line,
-        "converged %s (%ld section solves: %ld Newton, %ld fallback, %ld failed; integration %s; "
-        "several solutions on %.1f %% of the disk)\n",
-        result.converged() ? "yes" : "NO", result.counts.sections, result.counts.newton,
-        result.counts.fallback, result.counts.failed,
-        result.integration_converged ? "converged" : "NOT converged",
-        100.0 * result.multiple_solutions_fraction);
+    char census[64] = "several solutions not checked (--census)";
+    if (result.multiple_solutions_fraction) {
+        std::snprintf(census, sizeof census, "several solutions on %.1f %% of the disk",
+                      100.0 * *result.multiple_solutions_fraction);
+    }
+    std::snprintf(line, sizeof line,
+                  "converged %s (%ld section solves: %ld Newton, %ld fallback, %ld failed; "
+                  "integration %s; %s)\n",
+                  result.converged() ? "yes" : "NO", result.counts.sections, result.counts.newton,
+                  result.counts.fallback, result.counts.failed,
+                  result.integration_converged ? "converged" : "NOT converged", census);
     out << line;
     return out.str();
 }

@@ -19,6 +19,7 @@
 #include "operating_point.hpp"
 #include "section_solver.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,8 +51,8 @@ struct SteadyResult {
     double ct = 0.0, cp = 0.0, efficiency = 0.0; // NACA: T/(rho n^2 D^4), P/(rho n^3 D^5), J CT/CP
     SolveCounts counts;
     bool integration_converged = true;
-    double multiple_solutions_fraction =
-        0.0; // of the disk area; only with count_multiple_solutions
+    // Of the disk area; only with count_multiple_solutions.
+    std::optional<double> multiple_solutions_fraction;
     bool converged() const { return counts.failed == 0 && integration_converged; }
 };
 
