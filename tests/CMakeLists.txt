@@ -19,6 +19,7 @@ propload_test(test_case_file)
 propload_test(test_polar_extension)
 propload_test(test_validation_axial)
 propload_test(test_unsteady)
+propload_test(test_quadrature)
 propload_test(test_runtime_lookup)
 propload_test(test_runtime_tables)
 

@@ -1,6 +1,6 @@
-#include <cmath>
 #include "steady_output.hpp"
 #include "../model/angle.hpp"
+#include <cmath>
 
 #include "../io/text_file.hpp"
 

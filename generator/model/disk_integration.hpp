@@ -59,18 +59,25 @@ inline constexpr int max_azimuth_points = 128;
 inline constexpr int first_folded_intervals = 4; // 8 azimuths on the whole ring, 5 solves
 
 // The error of the finer of two successive levels of a doubled rule, estimated from the change d
-// between them as d r / (1 - r), with r the ratio of the last two changes held in [1/16, 1/2].
+// between them as d r / (1 - r), with r the ratio of the last two changes held in [1/8, 1/2].
 // The integrands are piecewise cubic in the angle of attack (the polars and the blade tables
-// are cubic splines with knots), so both rules converge at fourth order, r = 1/16, where the
-// flow is smooth, and slower where a section stalls or changes solution branch; before a ratio
-// is known, r = 1/4 (second order) is assumed.
+// are cubic splines with knots every degree or so), so the rules converge at third to fourth
+// order where the flow is smooth, irregularly, and slower where a section stalls or changes
+// solution branch; r is not taken below 1/8 (third order), the change not below r times the
+// previous change, and before a ratio is known the change itself is the estimate.
 class DoublingErrorEstimate {
   public:
     double operator()(double change) {
-        const double ratio =
-            previous_change_ > 0.0 ? std::clamp(change / previous_change_, 1.0 / 16.0, 0.5) : 0.25;
+        if (previous_change_ == 0.0) {
+            previous_change_ = change;
+            return change;
+        }
+        const double ratio = std::clamp(change / previous_change_, 0.125, 0.5);
+        // A change that is small by accident (two levels erring alike) is not trusted below
+        // ratio * the previous one.
+        const double trusted = std::max(change, ratio * previous_change_);
         previous_change_ = change;
-        return change * ratio / (1.0 - ratio);
+        return trusted * ratio / (1.0 - ratio);
     }
 
   private:

@@ -1,0 +1,80 @@
+// The disk quadrature: the Clenshaw-Curtis rule against analytic integrals, and the tolerance
+// meaning what it says: at random operating points of two bundled cases, attached and stalled,
+// the default rule at --tol T is within T of the thesis's adaptive Simpson refined to 1e-9 (the
+// converged reference), each component measured against its magnitude or, for the small ones,
+// a tenth of the largest (disk_integration.hpp).
+#include "model/clenshaw_curtis.hpp"
+#include "test_support.hpp"
+
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <random>
+
+using namespace propload;
+
+BOOST_AUTO_TEST_CASE(clenshaw_curtis_integrates_polynomials_exactly) {
+    for (int level = 0; level < clenshaw_curtis_levels; ++level) {
+        const auto& rule = clenshaw_curtis_rule(level);
+        const int n = static_cast<int>(rule.nodes.size()) - 1;
+        BOOST_TEST(rule.nodes.front() == 0.0);
+        BOOST_TEST(rule.nodes.back() == 1.0, boost::test_tools::tolerance(1e-15));
+        // Exact for degree <= n: int_0^1 t^d dt = 1 / (d + 1).
+        for (int degree = 0; degree <= n; degree += std::max(1, n / 8)) {
+            double sum = 0.0;
+            for (std::size_t i = 0; i < rule.nodes.size(); ++i)
+                sum += rule.weights[i] * std::pow(rule.nodes[i], degree);
+            BOOST_TEST_CONTEXT("n " << n << " degree " << degree) {
+                BOOST_TEST(std::abs(sum - 1.0 / (degree + 1)) <= 1e-13);
+            }
+        }
+        if (level > 0) { // nested: the nodes of the coarser rule are the even nodes of this one
+            const auto& coarser = clenshaw_curtis_rule(level - 1);
+            for (std::size_t i = 0; i < coarser.nodes.size(); ++i)
+                BOOST_TEST(rule.nodes[2 * i] == coarser.nodes[i],
+                           boost::test_tools::tolerance(1e-15));
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(tolerance_bounds_the_error_against_the_converged_reference) {
+    std::mt19937_64 rng(12);
+    const auto uniform = [&](double a, double b) {
+        return std::uniform_real_distribution<double>(a, b)(rng);
+    };
+    SteadyOptions reference;
+    reference.integration.tolerance = 1e-9;
+    reference.integration.radial_rule = RadialRule::adaptive_simpson;
+    reference.integration.azimuth_rule = AzimuthRule::adaptive_simpson;
+    for (const char* name : {"thesis_listing31", "navy5868-9"}) {
+        const auto& p = test::bundled_case(name);
+        for (int k = 0; k < 6; ++k) {
+            const bool axial = k < 3;
+            const OperatingPoint op{uniform(0.0, 2.0), uniform(10.0, 45.0) * test::deg,
+                                    axial ? 0.0 : uniform(-30.0, 30.0) * test::deg,
+                                    axial ? 0.0 : uniform(-20.0, 20.0) * test::deg};
+            const auto exact = p.steady(op, reference).coefficients;
+            double largest = 0.0;
+            for (const double c : exact)
+                largest = std::max(largest, std::abs(c));
+            for (const double tol : {1e-4, 1e-5}) {
+                SteadyOptions o;
+                o.integration.tolerance = tol;
+                const auto result = p.steady(op, o);
+                BOOST_TEST(result.converged());
+                double worst = 0.0;
+                for (std::size_t j = 0; j < exact.size(); ++j) {
+                    const double scale = std::max(std::abs(exact[j]), 0.1 * largest);
+                    worst = std::max(worst, std::abs(result.coefficients[j] - exact[j]) / scale);
+                }
+                BOOST_TEST_MESSAGE(name << " J " << op.advance_ratio << " alpha "
+                                        << op.alpha_rad / test::deg << " beta "
+                                        << op.beta_rad / test::deg << " tol " << tol << ": error "
+                                        << worst << ", " << result.counts.sections << " solves");
+                BOOST_TEST_CONTEXT(name << " point " << k << " tol " << tol) {
+                    BOOST_TEST(worst <= tol);
+                }
+            }
+        }
+    }
+}
