@@ -35,6 +35,7 @@ endif()
 add_subdirectory(runtime)
 add_subdirectory(generator)
 add_subdirectory(bench)
+add_subdirectory(python)
 
 if(PROPLOAD_BUILD_TESTS)
   enable_testing()

@@ -29,6 +29,8 @@ add_library(propload_io STATIC
   io/xml_document.cpp
   io/case_file.cpp)
 target_link_libraries(propload_io PUBLIC propload_model LibXml2::LibXml2 PRIVATE propload_warnings)
+# Position-independent: the Python extension links the model and the case reader.
+set_target_properties(propload_model propload_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(propload_table STATIC
   table/sha256.cpp

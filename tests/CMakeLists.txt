@@ -109,3 +109,18 @@ foreach(t lift_slope regenerate no_convergence missing_xfoil bad_coordinates)
   set_tests_properties(xfoil_${t} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 propload_cli(extend_nan 2 "nan.polar:3: polar .alpha_deg cL cD.: 'nan' is not a finite number" polar extend ${bad}/nan.polar ${CMAKE_CURRENT_BINARY_DIR}/never.polar)
+
+# The Python module (python/): pytest on the small table, against the CLI (skipped when the
+# module is not built or Debian's python3-pytest is missing).
+execute_process(COMMAND /usr/bin/python3 -c "import pytest, numpy, h5py" RESULT_VARIABLE no_pytest
+                OUTPUT_QUIET ERROR_QUIET)
+if(PROPLOAD_PYTHON_MODULE AND no_pytest EQUAL 0)
+  foreach(t table model)
+    add_test(NAME python_${t} COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${t}.py)
+    set_tests_properties(python_${t} PROPERTIES FIXTURES_REQUIRED runtime_table ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;PROPLOAD_EXECUTABLE=$<TARGET_FILE:propload>;PROPLOAD_TABLE=${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5;PROPLOAD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+else()
+  message(STATUS "Python module tests: skipped (the module is not built, or python3-pytest is missing)")
+endif()

@@ -236,6 +236,8 @@ int run_lookup(int argc, char** argv) {
             o.number(std::string(load_component_names[j]) + "_direct", direct.coefficients[j]);
         }
         o.integer("flags", flags);
+        o.number("J", op.advance_ratio).number("pitch_rad", op.pitch_rad);
+        o.number("alpha_rad", op.alpha_rad).number("beta_rad", op.beta_rad);
         std::cout << o.str() << '\n';
     } else {
         std::printf("J %.4f  pitch %.3f deg  alpha %.3f deg  beta %.3f deg  (lookup flags %u)\n",

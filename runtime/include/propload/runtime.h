@@ -79,6 +79,12 @@ unsigned propload_rt_steady_batch(const propload_rt_table* t, size_t n, const do
 size_t propload_rt_axis(const propload_rt_table* t, int table, int axis, double* values,
                         size_t capacity);
 
+/* Describes the flag bits of a lookup in words, e.g. "alpha is NaN; J above the table's range",
+ * for messages; table 0 steady, 1 d_alpha, 2 d_beta names the fourth axis beta or freq. Writes
+ * at most capacity bytes (NUL-terminated) and returns the length of the whole text, as snprintf;
+ * "no flags" for 0. */
+size_t propload_rt_flag_text(unsigned flags, int table, char* text, size_t capacity);
+
 /* Coefficients to newtons and newton-metres: rho air density (kg/m^3), airspeed (m/s),
  * rotational speed n (rev/s), diameter D (m); F = CF rho (omega R)^2 pi R^2 / 2,
  * M = CM rho (omega R)^2 pi R^3 / 2 with omega = 2 pi n, R = D/2. */
