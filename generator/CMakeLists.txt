@@ -37,7 +37,8 @@ add_library(propload_table STATIC
   table/grid_spec.cpp
   table/table_writer.cpp
   table/table_generator.cpp
-  table/table_inspector.cpp)
+  table/table_inspector.cpp
+  table/jsbsim_export.cpp)
 target_include_directories(propload_table PUBLIC ${PROJECT_SOURCE_DIR}/runtime/src PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(propload_table PRIVATE ${HDF5_DEFINITIONS})
 target_link_libraries(propload_table PUBLIC propload_io propload_rt ${HDF5_HL_LIBRARIES} ${HDF5_C_LIBRARIES} Threads::Threads

@@ -124,3 +124,22 @@ if(PROPLOAD_PYTHON_MODULE AND no_pytest EQUAL 0)
 else()
   message(STATUS "Python module tests: skipped (the module is not built, or python3-pytest is missing)")
 endif()
+
+# JSBSim flies the exported propeller (tests/jsbsim): JSBSim is built from PROPLOAD_JSBSIM_SOURCE
+# into ${XDG_CACHE_HOME:-~/.cache}/propload/jsbsim-<hash of the source path> on the first run
+# (about 3-5 minutes on 2 cores), then reused; skipped (77) when the source is absent. The
+# runtime reference is the Python module.
+set(PROPLOAD_JSBSIM_SOURCE ${PROJECT_SOURCE_DIR}/../shared/jsbsim CACHE PATH
+    "JSBSim source checkout for the JSBSim test (skipped when absent)")
+if(PROPLOAD_PYTHON_MODULE AND no_pytest EQUAL 0)
+  set(jsbsim_table ${CMAKE_CURRENT_BINARY_DIR}/jsbsim_test.h5)
+  add_test(NAME jsbsim_table COMMAND $<TARGET_FILE:propload> generate --case ${thesis}
+           --grid ${CMAKE_CURRENT_SOURCE_DIR}/jsbsim/jsbsim_test.grid.xml -o ${jsbsim_table} --quiet)
+  set_tests_properties(jsbsim_table PROPERTIES FIXTURES_SETUP jsbsim_table)
+  add_test(NAME jsbsim_flight COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/jsbsim/jsbsim_test.py
+           $<TARGET_FILE:propload> ${PROPLOAD_JSBSIM_SOURCE} ${CMAKE_CURRENT_BINARY_DIR}/jsbsim_flight ${jsbsim_table})
+  set_tests_properties(jsbsim_flight PROPERTIES FIXTURES_REQUIRED jsbsim_table SKIP_RETURN_CODE 77 TIMEOUT 1800
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+else()
+  message(STATUS "JSBSim test: skipped (needs the Python module, numpy and h5py)")
+endif()

@@ -2,6 +2,7 @@
 #include "../io/input_error.hpp"
 #include "../io/text_file.hpp"
 #include "../table/grid_spec.hpp"
+#include "../table/jsbsim_export.hpp"
 #include "../table/sha256.hpp"
 #include "../table/table_generator.hpp"
 #include "../table/table_inspector.hpp"
@@ -12,11 +13,14 @@
 #include "provenance.hpp"
 #include "rt_binary.hpp"
 #include "table_file.hpp"
+#include "value_range.hpp"
 #ifdef PROPLOAD_WITH_MPI
 #include "../table/mpi_context.hpp"
 #endif
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -254,20 +258,43 @@ int run_lookup(int argc, char** argv) {
 }
 
 int run_export(int argc, char** argv) {
-    std::string input, output, format = "rt-binary";
+    std::string input, output, format = "rt-binary", hub_location_text = "0,0,0";
+    JsbsimExportSettings jsbsim;
     po::options_description options("propload export");
     options.add_options()("input", po::value(&input)->required(),
-                          "HDF5 table")("output", po::value(&output)->required(), "file to write")(
+                          "HDF5 table")("output", po::value(&output)->required(),
+                                        "file to write (rt-binary) or directory (jsbsim)")(
         "format", po::value(&format)->default_value("rt-binary"),
-        "rt-binary (the runtime's flat form)");
+        "rt-binary (the runtime's flat form) or jsbsim (a JSBSim propeller and its inclined-flow "
+        "external reactions)")("name", po::value(&jsbsim.name),
+                               "jsbsim: file stem and propeller name (default: the table's stem)")(
+        "ixx-kgm2", po::value(&jsbsim.ixx_kgm2)->default_value(1.0),
+        "jsbsim: the propeller's rotational inertia, kg m^2 (not in the table)")(
+        "hub-location-m", po::value(&hub_location_text)->default_value("0,0,0"),
+        "jsbsim: hub centre X,Y,Z in JSBSim's structural frame (x aft, y right, z up), m")(
+        "engine", po::value(&jsbsim.engine)->default_value(0), "jsbsim: JSBSim engine index");
     po::positional_options_description positional;
     positional.add("input", 1).add("output", 1);
     if (!parse_command_line(argc, argv, options,
-                            "usage: propload export --format rt-binary IN.h5 OUT.bin",
+                            "usage: propload export --format rt-binary IN.h5 OUT.bin\n"
+                            "       propload export --format jsbsim IN.h5 OUT_DIR [--name NAME] "
+                            "[--ixx-kgm2 X] [--hub-location-m X,Y,Z] [--engine N]",
                             &positional)) {
         return exit_ok;
     }
-    if (format != "rt-binary") throw InputError("--format must be rt-binary, not '" + format + "'");
+    if (format == "jsbsim") {
+        if (jsbsim.name.empty()) jsbsim.name = std::filesystem::path(input).stem().string();
+        if (!(jsbsim.ixx_kgm2 > 0.0)) throw InputError("--ixx-kgm2 must be positive");
+        if (jsbsim.engine < 0) throw InputError("--engine must not be negative");
+        const auto hub = parse_number_list(hub_location_text, "hub-location-m");
+        if (hub.size() != 3) throw InputError("--hub-location-m: three numbers X,Y,Z expected");
+        std::copy(hub.begin(), hub.end(), jsbsim.hub_location_m.begin());
+        const auto files = export_jsbsim(input, output, jsbsim);
+        std::cerr << "wrote " << files.propeller << " and " << files.inclined_flow << '\n';
+        return exit_ok;
+    }
+    if (format != "rt-binary")
+        throw InputError("--format must be rt-binary or jsbsim, not '" + format + "'");
     rt::TableSet set;
     if (const auto problem = rt::load_table_file(input, set); !problem.empty())
         throw InputError(problem);

@@ -37,4 +37,13 @@ std::vector<double> parse_value_range(const std::string& text, const std::string
     return values;
 }
 
+std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
+    std::vector<double> values;
+    std::size_t start = 0;
+    for (std::size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1)
+        values.push_back(parse_finite(text.substr(start, comma - start), option));
+    values.push_back(parse_finite(text.substr(start), option));
+    return values;
+}
+
 } // namespace propload

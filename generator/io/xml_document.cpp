@@ -11,15 +11,23 @@
 namespace propload {
 
 XmlDocument::XmlDocument(const std::string& path, const char* root_name, const char* what)
-    : path_(path), text_(read_text_file(path, what)) {
-    doc_.reset(xmlReadMemory(text_.data(), static_cast<int>(text_.size()), path.c_str(), nullptr,
+    : XmlDocument(path, read_text_file(path, what), root_name) {}
+
+XmlDocument XmlDocument::from_text(const std::string& label, std::string text,
+                                   const char* root_name) {
+    return XmlDocument(label, std::move(text), root_name);
+}
+
+XmlDocument::XmlDocument(std::string label, std::string text, const char* root_name)
+    : path_(std::move(label)), text_(std::move(text)) {
+    doc_.reset(xmlReadMemory(text_.data(), static_cast<int>(text_.size()), path_.c_str(), nullptr,
                              XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
     if (!doc_) {
         const xmlError* error = xmlGetLastError();
         std::string message = error && error->message ? error->message : "not well-formed XML";
         while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
             message.pop_back();
-        throw InputError(located(path, error ? error->line : 0, "malformed XML: " + message));
+        throw InputError(located(path_, error ? error->line : 0, "malformed XML: " + message));
     }
     root_ = xmlDocGetRootElement(doc_.get());
     if (!root_ || name_of(root_) != root_name)

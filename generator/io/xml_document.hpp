@@ -13,6 +13,9 @@ class XmlDocument {
   public:
     // Throws InputError: unreadable file, malformed XML (with the line), or another root element.
     XmlDocument(const std::string& path, const char* root_name, const char* what);
+    // XML held in memory (e.g. a case file stored in a table); label stands for the path in
+    // messages.
+    static XmlDocument from_text(const std::string& label, std::string text, const char* root_name);
 
     const std::string& path() const { return path_; }
     const std::string& text() const { return text_; }
@@ -33,6 +36,7 @@ class XmlDocument {
     static long line_of(const xmlNode* node);
 
   private:
+    XmlDocument(std::string label, std::string text, const char* root_name);
     struct Deleter {
         void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
     };

@@ -34,6 +34,10 @@ TableSummary summarise_table(const std::string& path) {
     s.case_sha256 = rt::read_string_attribute(file, "case_sha256").value_or("");
     s.grid_sha256 = rt::read_string_attribute(file, "grid_sha256").value_or("");
     s.options = rt::read_string_attribute(file, "options").value_or("");
+    s.case_xml = rt::read_string_attribute(file, "case_xml").value_or("");
+    if (const auto twist = rt::read_double_attribute(file, "blade_angle_075R_at_zero_pitch");
+        twist.size() == 1)
+        s.blade_angle_075R_at_zero_pitch_rad = twist[0];
     for (int a = 0; a < 5; ++a) {
         const std::string name = std::string(v1::axes_group) + "/" + v1::axis_names[a];
         if (H5Lexists(file, v1::axes_group, H5P_DEFAULT) <= 0 ||

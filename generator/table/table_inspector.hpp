@@ -11,6 +11,8 @@ struct TableSummary {
     std::string schema, program_version, creation_time, case_name, case_sha256, grid_sha256,
         options;
     long long schema_version = 0, complete = 0;
+    std::string case_xml;                          // the case file the table was made from
+    double blade_angle_075R_at_zero_pitch_rad = 0; // beta75 = pitch + this
     struct Axis {
         std::string name, units;
         std::vector<double> values;
