@@ -2,6 +2,11 @@
 # when Debian's python3-dev and pybind11-dev are present (skipped with a message otherwise).
 # In the build tree the package is ${PROJECT_BINARY_DIR}/python/propload (PYTHONPATH=build/python);
 # `cmake --install` puts it in PROPLOAD_PYTHON_INSTALL_DIR under the prefix.
+if(PROPLOAD_SANITIZE) # an instrumented extension does not load into an uninstrumented python3
+  message(STATUS "propload Python module: skipped in the sanitizer build")
+  set(PROPLOAD_PYTHON_MODULE OFF PARENT_SCOPE)
+  return()
+endif()
 if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3) # Debian's, with numpy; not a pyenv one first on PATH
 endif()

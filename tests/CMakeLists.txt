@@ -143,3 +143,13 @@ if(PROPLOAD_PYTHON_MODULE AND no_pytest EQUAL 0)
 else()
   message(STATUS "JSBSim test: skipped (needs the Python module, numpy and h5py)")
 endif()
+
+# propload export: bad input.
+propload_cli(export_bad_format 2 "--format must be rt-binary or jsbsim, not 'fgfs'" export --format fgfs ${bad}/nothere.h5 ${CMAKE_CURRENT_BINARY_DIR}/never)
+propload_cli(export_jsbsim_missing 2 "nothere.h5: cannot open" export --format jsbsim ${bad}/nothere.h5 ${CMAKE_CURRENT_BINARY_DIR}/never)
+propload_cli(export_jsbsim_hub 2 "--hub-location-m: three numbers X,Y,Z expected" export --format jsbsim ${bad}/nothere.h5 ${CMAKE_CURRENT_BINARY_DIR}/never --hub-location-m 1,2)
+# The export of a table with steady and unsteady tables is well-formed XML (the flight is
+# jsbsim_flight).
+add_test(NAME export_jsbsim_xml COMMAND bash -c "\"$0\" export --format jsbsim \"$1\" \"$2\" --name small && xmllint --noout \"$2/small.xml\" \"$2/small_inclined_flow.xml\""
+         $<TARGET_FILE:propload> ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5 ${CMAKE_CURRENT_BINARY_DIR}/export_jsbsim)
+set_tests_properties(export_jsbsim_xml PROPERTIES FIXTURES_REQUIRED runtime_table)
