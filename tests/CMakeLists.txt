@@ -153,3 +153,4 @@ propload_cli(export_jsbsim_hub 2 "--hub-location-m: three numbers X,Y,Z expected
 add_test(NAME export_jsbsim_xml COMMAND bash -c "\"$0\" export --format jsbsim \"$1\" \"$2\" --name small && xmllint --noout \"$2/small.xml\" \"$2/small_inclined_flow.xml\""
          $<TARGET_FILE:propload> ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5 ${CMAKE_CURRENT_BINARY_DIR}/export_jsbsim)
 set_tests_properties(export_jsbsim_xml PROPERTIES FIXTURES_REQUIRED runtime_table)
+propload_cli(export_jsbsim_sense 2 "--sense must be 1 or -1" export --format jsbsim ${bad}/nothere.h5 ${CMAKE_CURRENT_BINARY_DIR}/never --sense 2)

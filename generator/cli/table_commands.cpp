@@ -272,13 +272,15 @@ int run_export(int argc, char** argv) {
         "jsbsim: the propeller's rotational inertia, kg m^2 (not in the table)")(
         "hub-location-m", po::value(&hub_location_text)->default_value("0,0,0"),
         "jsbsim: hub centre X,Y,Z in JSBSim's structural frame (x aft, y right, z up), m")(
-        "engine", po::value(&jsbsim.engine)->default_value(0), "jsbsim: JSBSim engine index");
+        "engine", po::value(&jsbsim.engine)->default_value(0), "jsbsim: JSBSim engine index")(
+        "sense", po::value(&jsbsim.sense)->default_value(1),
+        "jsbsim: JSBSim's sense of rotation, 1 (clockwise seen from behind, as the table) or -1");
     po::positional_options_description positional;
     positional.add("input", 1).add("output", 1);
     if (!parse_command_line(argc, argv, options,
                             "usage: propload export --format rt-binary IN.h5 OUT.bin\n"
                             "       propload export --format jsbsim IN.h5 OUT_DIR [--name NAME] "
-                            "[--ixx-kgm2 X] [--hub-location-m X,Y,Z] [--engine N]",
+                            "[--ixx-kgm2 X] [--hub-location-m X,Y,Z] [--engine N] [--sense 1|-1]",
                             &positional)) {
         return exit_ok;
     }
@@ -286,6 +288,7 @@ int run_export(int argc, char** argv) {
         if (jsbsim.name.empty()) jsbsim.name = std::filesystem::path(input).stem().string();
         if (!(jsbsim.ixx_kgm2 > 0.0)) throw InputError("--ixx-kgm2 must be positive");
         if (jsbsim.engine < 0) throw InputError("--engine must not be negative");
+        if (jsbsim.sense != 1 && jsbsim.sense != -1) throw InputError("--sense must be 1 or -1");
         const auto hub = parse_number_list(hub_location_text, "hub-location-m");
         if (hub.size() != 3) throw InputError("--hub-location-m: three numbers X,Y,Z expected");
         std::copy(hub.begin(), hub.end(), jsbsim.hub_location_m.begin());

@@ -166,8 +166,11 @@ std::string inclined_flow_xml(const ExportSource& s, const std::string& table_pa
                     comment_text(table_path) + R"(.
      The in-plane loads of inclined flow for the propeller of engine )" +
                     std::to_string(settings.engine) + R"( (README, "Using propload in JSBSim").
-     Assumes: the propeller axis is the body x axis, sense 1 (clockwise seen from behind, as
-     propload's), the flow at the propeller is the flow at the CG (aero/alpha-rad, aero/beta-rad).
+     For sense )" + std::to_string(settings.sense) +
+                    R"( (1: clockwise seen from behind, as propload's; -1: its mirror image, whose
+     loads at (alpha, beta) are propload's at (alpha, -beta) with CFy and CMz of opposite sign).
+     Assumes: the propeller axis is the body x axis, the flow at the propeller is the flow at the
+     CG (aero/alpha-rad, aero/beta-rad).
      inclination = acos(cos(alpha) cos(beta)); J = advance-ratio / cos(inclination) (propload's J
      uses the whole airspeed, FGPropeller's the axial part). In propload's frame (x forward, y left,
      z up) the loads at (alpha, beta) are those at (inclination, 0) turned about x onto the
@@ -184,7 +187,12 @@ std::string inclined_flow_xml(const ExportSource& s, const std::string& table_pa
                                                     property(cos_inclination)}));
     x += named_function(own + "/crossflow-up",
                         op("product", {op("cos", {beta}), op("sin", {alpha})}));
-    x += named_function(own + "/crossflow-side", op("sin", {beta}));
+    // A propeller of sense -1 is the mirror image (y -> -y) of propload's: its loads at (alpha,
+    // beta) are those at (alpha, -beta) with CFy, CMx and CMz of opposite sign.
+    const auto mirror = [&settings](const std::string& f) {
+        return settings.sense < 0 ? op("product", {value(-1.0), f}) : f;
+    };
+    x += named_function(own + "/crossflow-side", mirror(op("sin", {beta})));
     const std::string rpm = property(engine + "/propeller-rpm");
     const std::string rho = property("atmosphere/rho-slugs_ft3");
     x += named_function(
@@ -220,13 +228,18 @@ std::string inclined_flow_xml(const ExportSource& s, const std::string& table_pa
     const auto per = [&own](const char* name) {
         return property(own + "/" + name + "-per-crossflow");
     };
-    // Turned onto the cross-flow: C_y = T_y up + T_z side, C_z = T_z up - T_y side.
-    for (const auto& [y, z] : {std::pair{"CFy", "CFz"}, std::pair{"CMy", "CMz"}}) {
-        x += named_function(
-            own + "/" + y, op("sum", {op("product", {per(y), up}), op("product", {per(z), side})}));
-        x += named_function(own + "/" + z, op("difference", {op("product", {per(z), up}),
-                                                             op("product", {per(y), side})}));
-    }
+    // Turned onto the cross-flow: C_y = T_y up + T_z side, C_z = T_z up - T_y side; for sense -1
+    // (side of the mirror image) CFy and CMz change sign.
+    const auto turned_y = [&](const char* y, const char* z) {
+        return op("sum", {op("product", {per(y), up}), op("product", {per(z), side})});
+    };
+    const auto turned_z = [&](const char* y, const char* z) {
+        return op("difference", {op("product", {per(z), up}), op("product", {per(y), side})});
+    };
+    x += named_function(own + "/CFy", mirror(turned_y("CFy", "CFz")));
+    x += named_function(own + "/CFz", turned_z("CFy", "CFz"));
+    x += named_function(own + "/CMy", turned_y("CMy", "CMz"));
+    x += named_function(own + "/CMz", mirror(turned_z("CMy", "CMz")));
     const auto& h = settings.hub_location_m;
     const std::string location = "    <location unit=\"M\"> <x> " + number(h[0]) + " </x> <y> " +
                                  number(h[1]) + " </y> <z> " + number(h[2]) + " </z> </location>\n";

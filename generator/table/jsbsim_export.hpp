@@ -6,8 +6,8 @@
 //    the table's axial slice (alpha = beta = 0), NACA normalisation;
 //  - NAME_inclined_flow.xml, an <external_reactions> section adding what FGPropeller lacks: the
 //    in-plane forces and the pitching and yawing moments of inclined flow, as functions of
-//    JSBSim's properties, for a propeller turning as JSBSim's sense 1 (clockwise seen from
-//    behind, as propload's) whose axis is the body x axis.
+//    JSBSim's properties, for a propeller whose axis is the body x axis, turning as JSBSim's
+//    sense 1 (clockwise seen from behind, as propload's) or -1 (its mirror image).
 #include <array>
 #include <string>
 
@@ -18,6 +18,7 @@ struct JsbsimExportSettings {
     double ixx_kgm2 = 1.0;                  // rotational inertia (not in the table)
     std::array<double, 3> hub_location_m{}; // JSBSim structural frame: x aft, y right, z up
     int engine = 0;                         // JSBSim engine index of the propeller
+    int sense = 1;                          // JSBSim's <sense>: 1 or -1
 };
 
 struct JsbsimExportFiles {

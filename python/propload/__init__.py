@@ -150,7 +150,7 @@ def evaluate(case, J, pitch, alpha, beta, tolerance=1e-5, phase_lag=False):
     converged = np.empty(args[0].shape, dtype=bool)
     for index in np.ndindex(args[0].shape):
         values = [float(a[index]) for a in args]
-        c, _, _, _, ok = case._case.steady(*values, tolerance, bool(phase_lag))
+        c, ok = case._case.steady(*values, tolerance, bool(phase_lag))
         coeff[index] = c
         converged[index] = ok
     return coeff, converged

@@ -32,7 +32,7 @@ py::tuple steady(const CaseFile& c, double J, double pitch, double alpha, double
         py::gil_scoped_release unlocked;
         r = c.propeller.steady({J, pitch, alpha, beta}, model_options(tolerance, phase_lag));
     }
-    return py::make_tuple(r.coefficients, r.ct, r.cp, r.efficiency, r.converged());
+    return py::make_tuple(r.coefficients, r.converged());
 }
 
 py::tuple unsteady(const CaseFile& c, const std::string& wrt, double J, double pitch, double alpha,

@@ -10,7 +10,7 @@ FT = 0.3048  # m
 HUB_LOCATION_IN = (0.0, 0.0, 0.0)  # at the CG: the external moments are then the propeller's own
 
 AIRCRAFT = """<?xml version="1.0"?>
-<fdm_config name="testbed" version="2.0" release="ALPHA">
+<fdm_config name="{aircraft}" version="2.0" release="ALPHA">
   <fileheader><author>propload tests</author><description>a propeller test stand in the air</description></fileheader>
   <metrics>
     <wingarea unit="FT2"> 100 </wingarea> <wingspan unit="FT"> 30 </wingspan> <chord unit="FT"> 3.3 </chord>
@@ -29,7 +29,7 @@ AIRCRAFT = """<?xml version="1.0"?>
   <propulsion>
     <engine file="testbed_motor">
       <thruster file="{propeller}">
-        <sense> 1 </sense>
+        <sense> {sense} </sense>
         <location unit="IN"> <x> {hx} </x> <y> {hy} </y> <z> {hz} </z> </location>
         <orient unit="DEG"> <roll> 0 </roll> <pitch> 0 </pitch> <yaw> 0 </yaw> </orient>
       </thruster>
@@ -37,7 +37,7 @@ AIRCRAFT = """<?xml version="1.0"?>
   </propulsion>
   <aerodynamics/>
   <external_reactions file="{propeller}_inclined_flow"/>
-  <output name="testbed.csv" type="CSV" rate="20">
+  <output name="{aircraft}.csv" type="CSV" rate="20">
 {outputs}
   </output>
 </fdm_config>
@@ -60,7 +60,7 @@ INITIAL = """<?xml version="1.0"?>
 
 SCRIPT = """<?xml version="1.0"?>
 <runscript name="{name}">
-  <use aircraft="testbed" initialize="{name}"/>
+  <use aircraft="{aircraft}" initialize="{name}"/>
   <run start="0" end="{end_s}" dt="0.008333333333333333">
     <event name="set up">
       <condition> simulation/sim-time-sec ge 0 </condition>
@@ -94,17 +94,19 @@ def write(path, text):
         f.write(text)
 
 
-def write_aircraft(root, propeller):
+def write_aircraft(root, aircraft, propeller, sense):
     """The aircraft and motor files; propeller names the exported files in engine/ and in the
-    aircraft's folder (NAME_inclined_flow.xml)."""
+    aircraft's folder (NAME_inclined_flow.xml), sense is the propeller's (1 or -1)."""
     outputs = "\n".join(f"    <property> {p} </property>" for p in OUTPUTS)
     hx, hy, hz = HUB_LOCATION_IN
-    write(f"{root}/aircraft/testbed/testbed.xml",
-          AIRCRAFT.format(propeller=propeller, hx=hx, hy=hy, hz=hz, outputs=outputs))
+    write(f"{root}/aircraft/{aircraft}/{aircraft}.xml",
+          AIRCRAFT.format(aircraft=aircraft, propeller=propeller, sense=sense, hx=hx, hy=hy, hz=hz,
+                          outputs=outputs))
     write(f"{root}/engine/testbed_motor.xml", MOTOR.format(power_w=MAX_POWER_W))
 
 
-def write_run(root, name, airspeed_mps, alpha_rad, beta_rad, power_w, blade_angle_deg, end_s):
+def write_run(root, aircraft, name, airspeed_mps, alpha_rad, beta_rad, power_w, blade_angle_deg,
+              end_s):
     """A script and its initial state: the body still, level, heading north, in the wind that
     makes its air velocity (JSBSim's body axes: u forward, v right, w down, here north, east,
     down) airspeed at alpha and beta; the motor at power_w."""
@@ -112,10 +114,10 @@ def write_run(root, name, airspeed_mps, alpha_rad, beta_rad, power_w, blade_angl
     u = V * math.cos(alpha_rad) * math.cos(beta_rad)
     v = V * math.sin(beta_rad)
     w = V * math.sin(alpha_rad) * math.cos(beta_rad)
-    write(f"{root}/aircraft/testbed/{name}.xml",
+    write(f"{root}/aircraft/{aircraft}/{name}.xml",
           INITIAL.format(name=name))
     script = f"{root}/scripts/{name}.xml"
-    write(script, SCRIPT.format(name=name, end_s=end_s, throttle=power_w / MAX_POWER_W,
+    write(script, SCRIPT.format(aircraft=aircraft, name=name, end_s=end_s, throttle=power_w / MAX_POWER_W,
                                 wind_north=-u, wind_east=-v, wind_down=-w,
                                 blade_angle_deg=blade_angle_deg))
     return script
