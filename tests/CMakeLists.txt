@@ -137,7 +137,7 @@ if(PROPLOAD_PYTHON_MODULE AND no_pytest EQUAL 0)
            --grid ${CMAKE_CURRENT_SOURCE_DIR}/jsbsim/jsbsim_test.grid.xml -o ${jsbsim_table} --quiet)
   set_tests_properties(jsbsim_table PROPERTIES FIXTURES_SETUP jsbsim_table)
   add_test(NAME jsbsim_flight COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/jsbsim/jsbsim_test.py
-           $<TARGET_FILE:propload> ${PROPLOAD_JSBSIM_SOURCE} ${CMAKE_CURRENT_BINARY_DIR}/jsbsim_flight ${jsbsim_table})
+           $<TARGET_FILE:propload> "${PROPLOAD_JSBSIM_SOURCE}" ${CMAKE_CURRENT_BINARY_DIR}/jsbsim_flight ${jsbsim_table})
   set_tests_properties(jsbsim_flight PROPERTIES FIXTURES_REQUIRED jsbsim_table SKIP_RETURN_CODE 77 TIMEOUT 1800
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
 else()

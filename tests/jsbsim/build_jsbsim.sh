@@ -5,7 +5,11 @@
 # Usage: build_jsbsim.sh JSBSIM_SOURCE_DIR
 # Exit 77 (ctest's skip code) when the source is absent.
 set -euo pipefail
-source_dir=${1:?usage: build_jsbsim.sh JSBSIM_SOURCE_DIR}
+source_dir=${1-}
+if [[ -z "$source_dir" ]]; then
+  echo "SKIP: no JSBSim source given (-DPROPLOAD_JSBSIM_SOURCE is empty)" >&2
+  exit 77
+fi
 if [[ ! -f "$source_dir/CMakeLists.txt" || ! -d "$source_dir/src" ]]; then
   echo "SKIP: no JSBSim source at '$source_dir' (set -DPROPLOAD_JSBSIM_SOURCE=DIR to a JSBSim checkout)" >&2
   exit 77
