@@ -110,3 +110,48 @@ foreach(t lift_slope regenerate no_convergence missing_xfoil bad_coordinates)
   set_tests_properties(xfoil_${t} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 propload_cli(extend_nan 2 "nan.polar:3: polar .alpha_deg cL cD.: 'nan' is not a finite number" polar extend ${bad}/nan.polar ${CMAKE_CURRENT_BINARY_DIR}/never.polar)
+
+# The Python module (python/): pytest on the small table, against the CLI (skipped when the
+# module is not built or Debian's python3-pytest is missing).
+execute_process(COMMAND /usr/bin/python3 -c "import pytest, numpy, h5py" RESULT_VARIABLE no_pytest
+                OUTPUT_QUIET ERROR_QUIET)
+if(PROPLOAD_PYTHON_MODULE AND no_pytest EQUAL 0)
+  foreach(t table model)
+    add_test(NAME python_${t} COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${t}.py)
+    set_tests_properties(python_${t} PROPERTIES FIXTURES_REQUIRED runtime_table ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;PROPLOAD_EXECUTABLE=$<TARGET_FILE:propload>;PROPLOAD_TABLE=${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5;PROPLOAD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+else()
+  message(STATUS "Python module tests: skipped (the module is not built, or python3-pytest is missing)")
+endif()
+
+# JSBSim flies the exported propeller (tests/jsbsim): JSBSim is built from PROPLOAD_JSBSIM_SOURCE
+# into ${XDG_CACHE_HOME:-~/.cache}/propload/jsbsim-<hash of the source path> on the first run
+# (about 3-5 minutes on 2 cores), then reused; skipped (77) when the source is absent. The
+# runtime reference is the Python module.
+set(PROPLOAD_JSBSIM_SOURCE ${PROJECT_SOURCE_DIR}/../shared/jsbsim CACHE PATH
+    "JSBSim source checkout for the JSBSim test (skipped when absent)")
+if(PROPLOAD_PYTHON_MODULE AND no_pytest EQUAL 0)
+  set(jsbsim_table ${CMAKE_CURRENT_BINARY_DIR}/jsbsim_test.h5)
+  add_test(NAME jsbsim_table COMMAND $<TARGET_FILE:propload> generate --case ${thesis}
+           --grid ${CMAKE_CURRENT_SOURCE_DIR}/jsbsim/jsbsim_test.grid.xml -o ${jsbsim_table} --quiet)
+  set_tests_properties(jsbsim_table PROPERTIES FIXTURES_SETUP jsbsim_table)
+  add_test(NAME jsbsim_flight COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/jsbsim/jsbsim_test.py
+           $<TARGET_FILE:propload> "${PROPLOAD_JSBSIM_SOURCE}" ${CMAKE_CURRENT_BINARY_DIR}/jsbsim_flight ${jsbsim_table})
+  set_tests_properties(jsbsim_flight PROPERTIES FIXTURES_REQUIRED jsbsim_table SKIP_RETURN_CODE 77 TIMEOUT 1800
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+else()
+  message(STATUS "JSBSim test: skipped (needs the Python module, numpy and h5py)")
+endif()
+
+# propload export: bad input.
+propload_cli(export_bad_format 2 "--format must be rt-binary or jsbsim, not 'fgfs'" export --format fgfs ${bad}/nothere.h5 ${CMAKE_CURRENT_BINARY_DIR}/never)
+propload_cli(export_jsbsim_missing 2 "nothere.h5: cannot open" export --format jsbsim ${bad}/nothere.h5 ${CMAKE_CURRENT_BINARY_DIR}/never)
+propload_cli(export_jsbsim_hub 2 "--hub-location-m: three numbers X,Y,Z expected" export --format jsbsim ${bad}/nothere.h5 ${CMAKE_CURRENT_BINARY_DIR}/never --hub-location-m 1,2)
+# The export of a table with steady and unsteady tables is well-formed XML (the flight is
+# jsbsim_flight).
+add_test(NAME export_jsbsim_xml COMMAND bash -c "\"$0\" export --format jsbsim \"$1\" \"$2\" --name small && xmllint --noout \"$2/small.xml\" \"$2/small_inclined_flow.xml\""
+         $<TARGET_FILE:propload> ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5 ${CMAKE_CURRENT_BINARY_DIR}/export_jsbsim)
+set_tests_properties(export_jsbsim_xml PROPERTIES FIXTURES_REQUIRED runtime_table)
+propload_cli(export_jsbsim_sense 2 "--sense must be 1 or -1" export --format jsbsim ${bad}/nothere.h5 ${CMAKE_CURRENT_BINARY_DIR}/never --sense 2)
