@@ -2,6 +2,7 @@
 // Natural cubic spline through (x_i, y_i), strictly increasing x (thesis sec. 3.3: geometry and
 // airfoil data are interpolated by splines). Outside [x_0, x_n] the end value is held (clamped),
 // so the interpolant stays bounded; the derivative is zero there.
+#include <array>
 #include <span>
 #include <vector>
 
@@ -32,7 +33,9 @@ class CubicSpline {
     bool empty() const { return x_.empty(); }
 
   private:
-    std::vector<double> x_, y_, second_derivative_;
+    std::vector<double> x_, y_;
+    // Per cell i, y = c0 + c1 d + c2 d^2 + c3 d^3 with d = x - x_i.
+    std::vector<std::array<double, 4>> cell_polynomials_;
     std::vector<std::size_t> first_cell_of_bin_;
     double bins_per_unit_ = 0.0;
 };

@@ -93,9 +93,19 @@ double relative_change(const Vec& coarse, const Vec& fine, const Magnitudes& sca
     return change;
 }
 
-// Components below this fraction of the largest are controlled against that floor by the
-// Clenshaw-Curtis path: an in-plane force of 1e-4 of the thrust needs no five digits of its own.
-inline constexpr double disk_scale_floor = 0.1;
+// The largest change max_j |fine_j - coarse_j| over one scale.
+template <class Vec>
+double relative_change(const Vec& coarse, const Vec& fine, double scale) {
+    double change = 0.0;
+    for (std::size_t j = 0; j < coarse.size(); ++j)
+        change = std::max(change, std::abs(fine[j] - coarse[j]));
+    return change / scale;
+}
+
+template <class Magnitudes>
+double largest_of(const Magnitudes& m) {
+    return std::max(*std::max_element(m.begin(), m.end()), 1e-300);
+}
 
 // A component whose magnitude is below 1e-8 of the largest one is zero by symmetry or negligible:
 // its error is measured against that floor, so that round-off cannot drive the refinement.
@@ -175,11 +185,12 @@ auto integrate_simpson(F&& f, double a, double b, double tolerance, int fixed_pa
 }
 
 // Clenshaw-Curtis over [0, 1] of f: double -> Vec, doubling the intervals until the estimated
-// error (DoublingErrorEstimate) of every component j is within tolerance * scale_j (scale: the
-// integral of |f_j| when null). Past the last level the interval is handed to adaptive Simpson.
-template <class F, class Scale = void>
+// error (DoublingErrorEstimate) of every component is within tolerance * scale (scale <= 0: the
+// largest component's integral of |f_j|). Past the last level the interval is handed to adaptive
+// Simpson.
+template <class F>
 auto integrate_clenshaw_curtis(F&& f, double tolerance, IntegrationReport& report,
-                               const Scale* scale = nullptr) {
+                               double scale = 0.0) {
     using Vec = std::decay_t<decltype(f(0.0))>;
     std::vector<Vec> values;
     for (const double t : clenshaw_curtis_rule(0).nodes)
@@ -191,7 +202,7 @@ auto integrate_clenshaw_curtis(F&& f, double tolerance, IntegrationReport& repor
             sum = sum + rule.weights[i] * values[i];
             l1 = l1 + rule.weights[i] * magnitude(values[i]);
         }
-        return std::pair{sum, detail::with_floor(l1)};
+        return std::pair{sum, detail::largest_of(l1)};
     };
     auto previous = weighted(clenshaw_curtis_rule(0)).first;
     detail::DoublingErrorEstimate error_of;
@@ -202,8 +213,7 @@ auto integrate_clenshaw_curtis(F&& f, double tolerance, IntegrationReport& repor
             finer[i] = i % 2 == 0 ? std::move(values[i / 2]) : f(rule.nodes[i]);
         values = std::move(finer);
         const auto [sum, l1] = weighted(rule);
-        const double change = scale ? detail::relative_change(previous, sum, *scale)
-                                    : detail::relative_change(previous, sum, l1);
+        const double change = detail::relative_change(previous, sum, scale > 0.0 ? scale : l1);
         if (error_of(change) <= tolerance) return sum;
         previous = sum;
     }
@@ -215,11 +225,11 @@ auto integrate_clenshaw_curtis(F&& f, double tolerance, IntegrationReport& repor
 // pair(delta) = f(gamma_c + delta) + f(gamma_c - delta), delta in [0, pi]:
 // int_0^2pi f dgamma = int_0^pi pair ddelta. pair is even and 2 pi-periodic, so the trapezoidal
 // rule on [0, pi] (end points halved) is the periodic trapezoidal rule of f at half the cost.
-// The error of component j is held within tolerance * scale_j (scale: the ring's integral of
-// |f_j| when null).
-template <class Pair, class Scale = void>
+// The error of every component is held within tolerance * scale (scale <= 0: each component
+// relative to the ring's integral of its |f_j|, as Algorithm 2 does).
+template <class Pair>
 auto integrate_ring(Pair&& pair, const IntegrationSettings& settings, IntegrationReport& report,
-                    const Scale* scale = nullptr) {
+                    double scale = 0.0) {
     constexpr double pi = std::numbers::pi;
     if (settings.azimuth_rule == AzimuthRule::adaptive_simpson &&
         settings.fixed_azimuth_points == 0) {
@@ -251,58 +261,67 @@ auto integrate_ring(Pair&& pair, const IntegrationSettings& settings, Integratio
         n *= 2;
         const auto fine = (pi / n) * sum;
         const double change =
-            scale ? detail::relative_change(coarse, fine, *scale)
-                  : detail::relative_change(coarse, fine, detail::with_floor((pi / n) * abs_sum));
+            scale > 0.0
+                ? detail::relative_change(coarse, fine, scale)
+                : detail::relative_change(coarse, fine, detail::with_floor((pi / n) * abs_sum));
         if (error_of(change) <= settings.tolerance) return fine;
         if (2 * n >= detail::max_azimuth_points)
             return integrate_simpson(pair, 0.0, pi, settings.tolerance, 0, report);
     }
 }
 
-// The integral over the blade, x = r/R in [x_hub, 1], of ring_integral(x, settings, scale), the
-// ring's integral over gamma under those settings, its error held within tolerance * scale_j
-// (scale null: relative to the ring's own magnitude). The loading falls to zero at the tip like
-// sqrt(1 - x) (F ~ sqrt(f), eq. 2.32); with x = 1 - (1 - x_hub)(1 - t)^2 the integrand in t is
-// smooth there, and neither rule needs deep refinement at the tip.
+// The integral over the blade, x = r/R in [x_hub, 1], of the ring integral: ring_integral(x)
+// for a ring that is one section (axial flow), or ring_integral(x, settings, scale), the ring's
+// integral over gamma under those settings with its error held within tolerance * scale
+// (integrate_ring). The loading falls to zero at the tip like sqrt(1 - x) (F ~ sqrt(f), eq.
+// 2.32); with x = 1 - (1 - x_hub)(1 - t)^2 the integrand in t is smooth there, and neither rule
+// needs deep refinement at the tip.
 //
-// Clenshaw-Curtis path: a pilot pass (the first level, with rings of 8 azimuths) measures each
-// component's magnitude over the disk, S_j = int |ring_j| dt (floored at disk_scale_floor of
-// the largest); every ring and the radial rule then get the same absolute allowance, half of
-// tol * S_j each, so that the rings near the hub, which carry little of the load, are resolved
-// only as far as the total needs.
+// Clenshaw-Curtis path: the error of every component is held within tol * S, S the largest
+// component's magnitude over the disk (int |ring_j| dt). For rings over gamma a pilot pass (the
+// first level, with rings of 8 azimuths) measures S first; every ring and the radial rule then
+// get the same absolute allowance, tol * S / 2 each, so that the rings near the hub, which carry
+// little of the load, are resolved only as far as the total needs.
 template <class RingIntegral>
 auto integrate_over_radius(RingIntegral&& ring_integral, double x_hub,
                            const IntegrationSettings& settings, IntegrationReport& report) {
     const auto x_of = [&](double t) { return 1.0 - (1.0 - x_hub) * (1.0 - t) * (1.0 - t); };
     const auto jacobian = [&](double t) { return 2.0 * (1.0 - x_hub) * (1.0 - t); };
+    constexpr bool one_section_rings = std::is_invocable_v<RingIntegral, double>;
+    const auto ring_at = [&](double x, const IntegrationSettings& ring_settings, double scale) {
+        if constexpr (one_section_rings)
+            return ring_integral(x);
+        else
+            return ring_integral(x, ring_settings, scale);
+    };
     if (settings.radial_rule != RadialRule::clenshaw_curtis || settings.fixed_radial_panels > 0) {
-        const auto over_t = [&](double t) {
-            return jacobian(t) * ring_integral(x_of(t), settings, nullptr);
-        };
+        const auto over_t = [&](double t) { return jacobian(t) * ring_at(x_of(t), settings, 0.0); };
         return integrate_simpson(over_t, 0.0, 1.0, settings.tolerance, settings.fixed_radial_panels,
                                  report);
     }
-    IntegrationSettings pilot_settings = settings;
-    pilot_settings.fixed_azimuth_points = 8;
-    using Vec = std::decay_t<decltype(ring_integral(0.0, settings, nullptr))>;
-    std::optional<decltype(magnitude(std::declval<Vec>()))> scale;
-    const auto& pilot = clenshaw_curtis_rule(0);
-    for (std::size_t i = 0; i < pilot.nodes.size(); ++i) {
-        const double t = pilot.nodes[i];
-        const auto m = (pilot.weights[i] * jacobian(t)) *
-                       magnitude(ring_integral(x_of(t), pilot_settings, nullptr));
-        scale = scale ? *scale + m : m;
+    if constexpr (one_section_rings) {
+        const auto over_t = [&](double t) { return jacobian(t) * ring_at(x_of(t), settings, 0.0); };
+        return integrate_clenshaw_curtis(over_t, settings.tolerance, report);
+    } else {
+        IntegrationSettings pilot_settings = settings;
+        pilot_settings.fixed_azimuth_points = 8;
+        const auto& pilot = clenshaw_curtis_rule(0);
+        using Vec = std::decay_t<decltype(ring_at(0.0, settings, 0.0))>;
+        std::optional<decltype(magnitude(std::declval<Vec>()))> magnitudes;
+        for (std::size_t i = 0; i < pilot.nodes.size(); ++i) {
+            const double t = pilot.nodes[i];
+            const auto m =
+                (pilot.weights[i] * jacobian(t)) * magnitude(ring_at(x_of(t), pilot_settings, 0.0));
+            magnitudes = magnitudes ? *magnitudes + m : m;
+        }
+        const double scale = detail::largest_of(*magnitudes);
+        IntegrationSettings half = settings;
+        half.tolerance = 1.0 * settings.tolerance;
+        const auto over_t = [&](double t) {
+            return jacobian(t) * ring_at(x_of(t), half, scale / (1.0 - x_hub));
+        };
+        return integrate_clenshaw_curtis(over_t, half.tolerance, report, scale);
     }
-    const double largest = *std::max_element(scale->begin(), scale->end());
-    for (auto& v : *scale)
-        v = std::max({v, detail::disk_scale_floor * largest, 1e-300});
-    IntegrationSettings half = settings;
-    half.tolerance = 0.5 * settings.tolerance;
-    const auto ring_scale = (1.0 / (1.0 - x_hub)) * *scale; // per unit t, for a ring
-    const auto over_t = [&](double t) {
-        return jacobian(t) * ring_integral(x_of(t), half, &ring_scale);
-    };
-    return integrate_clenshaw_curtis(over_t, half.tolerance, report, &*scale);
 }
 
 } // namespace propload

@@ -110,7 +110,7 @@ SteadyResult Propeller::steady(const OperatingPoint& op, const SteadyOptions& op
     if (axisymmetric(op)) {
         // All azimuths see the same flow: the ring integral is 2 pi times the thrust and torque
         // terms, and the in-plane terms integrate to zero exactly.
-        const auto ring = [&](double x, const IntegrationSettings&, const LoadVector<double>*) {
+        const auto ring = [&](double x) {
             const auto e = loads_at(section_geometry(x, op.pitch_rad), airfoil_at(x), {0.0});
             return LoadVector<double>{2.0 * pi * e[0], 0.0, 0.0, 2.0 * pi * e[3], 0.0, 0.0};
         };
@@ -118,7 +118,7 @@ SteadyResult Propeller::steady(const OperatingPoint& op, const SteadyOptions& op
     } else {
         const double gamma_c = cross_flow_azimuth(op);
         const auto ring_integral = [&](double x, const IntegrationSettings& ring_settings,
-                                       const LoadVector<double>* scale) {
+                                       double scale) {
             const auto g = section_geometry(x, op.pitch_rad);
             const auto airfoil = airfoil_at(x);
             // A fixed rule keeps its nodes at gamma = 2 pi k / N whatever the flow direction (so

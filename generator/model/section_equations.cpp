@@ -6,7 +6,11 @@
 namespace propload {
 
 TipLoss prandtl_tip_loss(double exponent_scale, double phi) {
-    const double abs_sin = std::abs(std::sin(phi));
+    return prandtl_tip_loss(exponent_scale, std::sin(phi), std::cos(phi));
+}
+
+TipLoss prandtl_tip_loss(double exponent_scale, double sin_phi, double cos_phi) {
+    const double abs_sin = std::abs(sin_phi);
     if (exponent_scale <= 0.0) return {0.0, 0.0}; // at the tip the loading vanishes
     // f beyond ~700 underflows exp(-f): F is 1 to machine precision and flat.
     if (abs_sin * 700.0 <= exponent_scale) return {1.0, 0.0};
@@ -15,7 +19,7 @@ TipLoss prandtl_tip_loss(double exponent_scale, double phi) {
     const double factor = 2.0 / std::numbers::pi * std::acos(g); // eq. 2.32
     // dF/dphi = (2/pi) g df/dphi / sqrt(1 - g^2), df/dphi = -f cos(phi) / sin(phi)
     const double slope =
-        -2.0 / std::numbers::pi * g * f * std::cos(phi) / (std::sin(phi) * std::sqrt(1.0 - g * g));
+        -2.0 / std::numbers::pi * g * f * cos_phi / (sin_phi * std::sqrt(1.0 - g * g));
     return {factor, slope};
 }
 
@@ -33,14 +37,17 @@ SectionEquations evaluate_section_equations(const SectionGeometry& geometry,
     eq.alpha_b = geometry.theta_rad - eq.phi;   // eq. 2.2
     eq.airfoil = airfoil.at(eq.alpha_b);
     const double cl = eq.airfoil.lift, cd = eq.airfoil.drag;
-    const double sin_phi = std::sin(eq.phi), cos_phi = std::cos(eq.phi);
+    // sin and cos of phi = atan2(u, w) without evaluating them
+    const double lambda_p = std::sqrt(eq.lambda_p_sq);
+    const double sin_phi = lambda_p > 0.0 ? eq.u / lambda_p : 0.0;
+    const double cos_phi = lambda_p > 0.0 ? eq.w / lambda_p : 1.0;
     eq.ct = cl * cos_phi - cd * sin_phi; // eq. 2.61
     eq.cq = cl * sin_phi + cd * cos_phi; // eq. 2.62
     const double sin_ab = std::sin(eq.alpha_b), cos_ab = std::cos(eq.alpha_b);
     const double dcl = eq.airfoil.lift_slope, dcd = eq.airfoil.drag_slope;
     eq.normal_slope = (dcl + cd) * cos_ab + (dcd - cl) * sin_ab; // d/dalpha_b of eq. 2.65
     eq.axial_slope = (dcd - cl) * cos_ab - (dcl + cd) * sin_ab;  // d/dalpha_b of eq. 2.66
-    eq.tip_loss = prandtl_tip_loss(geometry.tip_loss_exponent_scale, eq.phi);
+    eq.tip_loss = prandtl_tip_loss(geometry.tip_loss_exponent_scale, sin_phi, cos_phi);
     eq.momentum_sign = eq.u >= 0.0 ? 1.0 : -1.0;
     const double blade = 0.5 * geometry.solidity * eq.lambda_p_sq;
     const double momentum = 2.0 * eq.momentum_sign * eq.u * eq.tip_loss.factor;

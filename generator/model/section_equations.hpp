@@ -41,6 +41,8 @@ struct TipLoss {
                   // prints it with the opposite sign (reading note 4)
 };
 TipLoss prandtl_tip_loss(double exponent_scale, double phi);
+// The same from sin(phi) and cos(phi), for callers that have them.
+TipLoss prandtl_tip_loss(double exponent_scale, double sin_phi, double cos_phi);
 
 struct SectionEquations {
     double lambda_a, lambda_r;

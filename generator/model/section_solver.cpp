@@ -24,13 +24,14 @@ class PhiResidual {
         double alignment; // lambda_x A + lambda_t B, > 0 for a valid solution
         double lambda_p;  // |sin phi| F (lambda_x A + lambda_t B) / (A^2 + B^2)
     };
-    Value operator()(double phi) const {
-        const double s = std::sin(phi), c = std::cos(phi);
+    Value operator()(double phi) const { return (*this)(phi, std::sin(phi), std::cos(phi)); }
+    // At phi with its sine and cosine given (the scan steps them by rotation).
+    Value operator()(double phi, double s, double c) const {
         const double abs_s = std::abs(s), sign_s = s < 0.0 ? -1.0 : 1.0;
         const auto coeff = airfoil_.at(geometry_.theta_rad - phi);
         const double ct = coeff.lift * c - coeff.drag * s;
         const double cq = coeff.lift * s + coeff.drag * c;
-        const auto tip = prandtl_tip_loss(geometry_.tip_loss_exponent_scale, phi);
+        const auto tip = prandtl_tip_loss(geometry_.tip_loss_exponent_scale, s, c);
         const double F = tip.factor;
         const double quarter_sigma = 0.25 * geometry_.solidity;
         const double A = abs_s * s * F - quarter_sigma * ct;
@@ -117,8 +118,14 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             SectionStatus::no_flow};
     }
     const double phi0 = std::atan2(inflow.axial, inflow.tangential);
+    const double speed = std::hypot(inflow.axial, inflow.tangential);
     double previous[2] = {residual(phi0).residual, 0.0};
     previous[1] = previous[0];
+    // sin and cos at the scan points, stepped by rotation through +-scan_step (the residual's
+    // sign is all the scan needs; the roots are refined with sin and cos evaluated afresh)
+    const double step_sin = std::sin(scan_step), step_cos = std::cos(scan_step);
+    double sin_at[2] = {inflow.axial / speed, inflow.axial / speed};
+    double cos_at[2] = {inflow.tangential / speed, inflow.tangential / speed};
     constexpr int steps = 180;
     for (int k = 1; k <= steps; ++k) {
         std::optional<Root> found;
@@ -126,7 +133,10 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             const double direction = side == 0 ? 1.0 : -1.0;
             const double a = phi0 + direction * (k - 1) * scan_step;
             const double b = phi0 + direction * k * scan_step;
-            const double rb = residual(b).residual;
+            const double s = sin_at[side], c = cos_at[side];
+            sin_at[side] = s * step_cos + direction * c * step_sin;
+            cos_at[side] = c * step_cos - direction * s * step_sin;
+            const double rb = residual(b, sin_at[side], cos_at[side]).residual;
             const double ra = previous[side];
             previous[side] = rb;
             if (!sign_change(ra, rb)) continue;

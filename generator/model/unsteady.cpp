@@ -91,7 +91,7 @@ UnsteadyResult unsteady_derivatives(const Propeller& propeller, const OperatingP
         return solution;
     };
     const auto ring_integral = [&](double x, const IntegrationSettings& ring_settings,
-                                   const std::vector<double>* scale) {
+                                   double scale) {
         const auto g = propeller.section_geometry(x, op.pitch_rad);
         const auto airfoil = propeller.airfoil_at(x);
         // In axial flow every azimuth has the same steady solution: solve it once per ring.

@@ -1,8 +1,8 @@
 // The disk quadrature: the Clenshaw-Curtis rule against analytic integrals, and the tolerance
 // meaning what it says: at random operating points of two bundled cases, attached and stalled,
 // the default rule at --tol T is within T of the thesis's adaptive Simpson refined to 1e-9 (the
-// converged reference), each component measured against its magnitude or, for the small ones,
-// a tenth of the largest (disk_integration.hpp).
+// converged reference), each component's error measured against the largest component
+// (disk_integration.hpp).
 #include "model/clenshaw_curtis.hpp"
 #include "test_support.hpp"
 
@@ -64,8 +64,7 @@ BOOST_AUTO_TEST_CASE(tolerance_bounds_the_error_against_the_converged_reference)
                 BOOST_TEST(result.converged());
                 double worst = 0.0;
                 for (std::size_t j = 0; j < exact.size(); ++j) {
-                    const double scale = std::max(std::abs(exact[j]), 0.1 * largest);
-                    worst = std::max(worst, std::abs(result.coefficients[j] - exact[j]) / scale);
+                    worst = std::max(worst, std::abs(result.coefficients[j] - exact[j]) / largest);
                 }
                 BOOST_TEST_MESSAGE(name << " J " << op.advance_ratio << " alpha "
                                         << op.alpha_rad / test::deg << " beta "
