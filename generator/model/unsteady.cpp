@@ -2,6 +2,7 @@
 
 #include "theodorsen.hpp"
 
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <numbers>
@@ -23,33 +24,52 @@ SectionInflow inflow_derivative(const OperatingPoint& op, InflowAngle wrt, doubl
     return {-lambda * sb * ca, lambda * (cb * std::sin(gamma) + sb * sa * std::cos(gamma))};
 }
 
-// The six elemental load derivatives of one solved section at one frequency.
-LoadVector<Complex> section_derivative(const SectionGeometry& g, const SectionEquations& eq,
-                                       SectionInflow d_inflow, double gamma, double freq) {
-    if (eq.lambda_p_sq <= 0.0 || eq.tip_loss.factor == 0.0) return {};
-    const double k =
-        freq * g.chord_over_tip / (2.0 * std::sqrt(eq.lambda_p_sq)); // eq. 2.79 with freq = f/n
-    const auto d = residual_partials(eq, g, oscillating_normal_force_factor(k)).d;
-    const Complex rhs1 = -(d[0][2] * d_inflow.axial + d[0][3] * d_inflow.tangential);
-    const Complex rhs2 = -(d[1][2] * d_inflow.axial + d[1][3] * d_inflow.tangential);
-    const Complex det = d[0][0] * d[1][1] - d[0][1] * d[1][0];
-    const Complex d_lambda_a = (d[1][1] * rhs1 - d[0][1] * rhs2) / det;
-    const Complex d_lambda_r = (d[0][0] * rhs2 - d[1][0] * rhs1) / det;
-    // eqs. 2.67-2.68 with |u|: d(4 x |u| lambda_a F / pi) and d(4 x^2 |u| lambda_r F / pi)
-    const Complex du = d_inflow.axial + d_lambda_a;
-    const Complex dw = d_inflow.tangential - d_lambda_r;
-    const Complex dphi = (eq.w * du - eq.u * dw) / eq.lambda_p_sq;
-    const Complex dF = eq.tip_loss.slope * dphi;
-    const double x = g.radius_ratio, m = eq.momentum_sign, F = eq.tip_loss.factor;
-    const double scale = 4.0 * x * m / pi;
-    const Complex dct =
-        scale * (du * F * eq.lambda_a + eq.u * dF * eq.lambda_a + eq.u * F * d_lambda_a);
-    const Complex dcq =
-        scale * x * (du * F * eq.lambda_r + eq.u * dF * eq.lambda_r + eq.u * F * d_lambda_r);
-    const double s = std::sin(gamma), c = std::cos(gamma);
-    return {dct,  dcq / x * s, -dcq / x * c,
-            -dcq, dct * x * s, -dct * x * c}; // eq. 2.69, axes of propeller.hpp
-}
+// One solved section linearised at one frequency (eqs. 2.56-2.60, with cZ' times i k/2 + C(k),
+// eq. 2.74): the complex Jacobian and the inflow partials, computed once and applied to the
+// inflow derivative of every azimuth that shares the steady solution.
+class SectionLinearisation {
+  public:
+    SectionLinearisation(const SectionGeometry& g, const SectionEquations& eq, double freq)
+        : x_(g.radius_ratio), eq_(eq), loaded_(eq.lambda_p_sq > 0.0 && eq.tip_loss.factor != 0.0) {
+        if (!loaded_) return;
+        const double k =
+            freq * g.chord_over_tip / (2.0 * std::sqrt(eq.lambda_p_sq)); // eq. 2.79, freq = f/n
+        d_ = residual_partials(eq, g, oscillating_normal_force_factor(k)).d;
+        det_ = d_[0][0] * d_[1][1] - d_[0][1] * d_[1][0];
+    }
+
+    // The six elemental load derivatives at azimuth gamma for the inflow derivative d_inflow.
+    LoadVector<Complex> load_derivative(SectionInflow d_inflow, double gamma) const {
+        if (!loaded_) return {};
+        const auto& d = d_;
+        const Complex rhs1 = -(d[0][2] * d_inflow.axial + d[0][3] * d_inflow.tangential);
+        const Complex rhs2 = -(d[1][2] * d_inflow.axial + d[1][3] * d_inflow.tangential);
+        const Complex d_lambda_a = (d[1][1] * rhs1 - d[0][1] * rhs2) / det_;
+        const Complex d_lambda_r = (d[0][0] * rhs2 - d[1][0] * rhs1) / det_;
+        // eqs. 2.67-2.68 with |u|: d(4 x |u| lambda_a F / pi) and d(4 x^2 |u| lambda_r F / pi)
+        const auto& eq = eq_;
+        const Complex du = d_inflow.axial + d_lambda_a;
+        const Complex dw = d_inflow.tangential - d_lambda_r;
+        const Complex dphi = (eq.w * du - eq.u * dw) / eq.lambda_p_sq;
+        const Complex dF = eq.tip_loss.slope * dphi;
+        const double m = eq.momentum_sign, F = eq.tip_loss.factor;
+        const double scale = 4.0 * x_ * m / pi;
+        const Complex dct =
+            scale * (du * F * eq.lambda_a + eq.u * dF * eq.lambda_a + eq.u * F * d_lambda_a);
+        const Complex dcq =
+            scale * x_ * (du * F * eq.lambda_r + eq.u * dF * eq.lambda_r + eq.u * F * d_lambda_r);
+        const double s = std::sin(gamma), c = std::cos(gamma);
+        return {dct,  dcq / x_ * s, -dcq / x_ * c,
+                -dcq, dct * x_ * s, -dct * x_ * c}; // eq. 2.69, axes of propeller.hpp
+    }
+
+  private:
+    double x_;
+    SectionEquations eq_;
+    bool loaded_;
+    std::array<std::array<Complex, 4>, 2> d_{};
+    Complex det_{};
+};
 
 } // namespace
 
@@ -66,16 +86,22 @@ UnsteadyResult unsteady_derivatives(const Propeller& propeller, const OperatingP
     IntegrationReport report;
 
     const double gamma_c = Propeller::cross_flow_azimuth(op);
-    // The derivatives of one section, solved once, at the azimuths that share its flow (one, the
+    const auto linearise = [&](const SectionGeometry& g, const SectionSolution& solution) {
+        std::vector<SectionLinearisation> per_frequency;
+        per_frequency.reserve(nf);
+        for (const double freq : frequencies)
+            per_frequency.emplace_back(g, solution.equations, freq);
+        return per_frequency;
+    };
+    // The derivatives of one section at the azimuths that share its steady solution (one, the
     // pair gamma_c +- delta, or in axial flow every azimuth), summed.
-    const auto derivatives_at = [&](const SectionGeometry& g, const SectionSolution& solution,
+    const auto derivatives_at = [&](const std::vector<SectionLinearisation>& per_frequency,
                                     std::initializer_list<double> azimuths) {
         std::vector<Complex> values(load_component_count * nf);
         for (const double gamma : azimuths) {
             const auto d_inflow = inflow_derivative(op, wrt, gamma);
             for (std::size_t f = 0; f < nf; ++f) {
-                const auto d =
-                    section_derivative(g, solution.equations, d_inflow, gamma, frequencies[f]);
+                const auto d = per_frequency[f].load_derivative(d_inflow, gamma);
                 for (std::size_t j = 0; j < load_component_count; ++j)
                     values[f * load_component_count + j] += d[j];
             }
@@ -94,21 +120,22 @@ UnsteadyResult unsteady_derivatives(const Propeller& propeller, const OperatingP
                                    double scale) {
         const auto g = propeller.section_geometry(x, op.pitch_rad);
         const auto airfoil = propeller.airfoil_at(x);
-        // In axial flow every azimuth has the same steady solution: solve it once per ring.
-        std::optional<SectionSolution> shared;
-        if (axisymmetric) shared = solve(g, airfoil, 0.0);
+        // In axial flow every azimuth has the same steady solution: solve and linearise it once
+        // per ring.
+        std::optional<std::vector<SectionLinearisation>> shared;
+        if (axisymmetric) shared = linearise(g, solve(g, airfoil, 0.0));
         // A fixed rule keeps its nodes at gamma = 2 pi k / N (Propeller::steady does the same).
         const bool fixed_nodes = ring_settings.fixed_azimuth_points > 0;
         const double anchor = fixed_nodes ? 0.0 : gamma_c;
         const auto pair = [&](double delta) {
             const double plus = anchor + delta, minus = anchor - delta;
-            const auto solution = shared ? *shared : solve(g, airfoil, plus);
+            const auto at_plus = shared ? *shared : linearise(g, solve(g, airfoil, plus));
             if (delta == 0.0 || delta == pi) // the pair is one azimuth, counted twice
-                return 2.0 * derivatives_at(g, solution, {plus});
+                return 2.0 * derivatives_at(at_plus, {plus});
             if (fixed_nodes && !shared)
-                return derivatives_at(g, solution, {plus}) +
-                       derivatives_at(g, solve(g, airfoil, minus), {minus});
-            return derivatives_at(g, solution, {plus, minus});
+                return derivatives_at(at_plus, {plus}) +
+                       derivatives_at(linearise(g, solve(g, airfoil, minus)), {minus});
+            return derivatives_at(at_plus, {plus, minus});
         };
         return integrate_ring(pair, ring_settings, report, scale);
     };
