@@ -27,8 +27,7 @@ add_library(propload_xfoil_no_fpe_traps MODULE polar/xfoil_no_fpe_traps.c)
 set_target_properties(propload_xfoil_no_fpe_traps PROPERTIES PREFIX "lib" COMPILE_OPTIONS "" LINK_OPTIONS ""
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set(PROPLOAD_XFOIL_SHIM_NAME libpropload_xfoil_no_fpe_traps.so)
-target_compile_definitions(propload_xfoil PRIVATE PROPLOAD_XFOIL_SHIM_NAME="${PROPLOAD_XFOIL_SHIM_NAME}"
-                           PROPLOAD_XFOIL_SHIM_INSTALL_DIR="../${CMAKE_INSTALL_LIBDIR}/propload")
+target_compile_definitions(propload_xfoil PRIVATE PROPLOAD_XFOIL_SHIM_NAME="${PROPLOAD_XFOIL_SHIM_NAME}")
 install(TARGETS propload_xfoil_no_fpe_traps LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/propload)
 target_include_directories(propload_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(propload_model PRIVATE propload_warnings)
@@ -39,8 +38,11 @@ add_library(propload_io STATIC
   io/text_file.cpp
   io/polar_file.cpp
   io/xml_document.cpp
-  io/case_file.cpp)
+  io/case_file.cpp
+  io/companion_library.cpp)
 target_link_libraries(propload_io PUBLIC propload_model LibXml2::LibXml2 PRIVATE propload_warnings)
+set_source_files_properties(io/companion_library.cpp PROPERTIES COMPILE_DEFINITIONS
+                            PROPLOAD_COMPANION_INSTALL_DIR="../${CMAKE_INSTALL_LIBDIR}/propload")
 # Position-independent: the Python extension links the model and the case reader.
 set_target_properties(propload_model propload_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -65,20 +67,35 @@ if(PROPLOAD_MPI)
   target_link_libraries(propload_table PUBLIC MPI::MPI_C)
 endif()
 
-add_executable(propload
-  cli/main.cpp
+set_target_properties(propload_table PROPERTIES POSITION_INDEPENDENT_CODE ON) # in the table module
+
+# The command-line helpers shared by the executable and the table-commands module.
+add_library(propload_cli STATIC
   cli/value_range.cpp
   cli/json_writer.cpp
   cli/point_options.cpp
   cli/steady_output.cpp
+  cli/provenance.cpp
+  cli/guarded_run.cpp)
+target_compile_definitions(propload_cli PRIVATE PROPLOAD_VERSION="${PROJECT_VERSION}")
+target_link_libraries(propload_cli PUBLIC propload_io Boost::program_options PRIVATE propload_warnings)
+set_target_properties(propload_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# generate, inspect, export, lookup: loaded by propload only when one of them runs, so that the
+# model commands do not pay HDF5's shared libraries at every start.
+add_library(propload_table_commands MODULE cli/table_commands.cpp cli/table_module.cpp)
+set_target_properties(propload_table_commands PROPERTIES PREFIX "lib" INSTALL_RPATH_USE_LINK_PATH TRUE)
+target_link_libraries(propload_table_commands PRIVATE propload_table propload_cli propload_warnings)
+install(TARGETS propload_table_commands LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/propload)
+
+add_executable(propload
+  cli/main.cpp
   cli/steady_commands.cpp
   cli/polar_commands.cpp
   cli/unsteady_command.cpp
-  cli/table_commands.cpp
-  cli/provenance.cpp)
-target_compile_definitions(propload PRIVATE PROPLOAD_VERSION="${PROJECT_VERSION}")
-add_dependencies(propload propload_xfoil_no_fpe_traps)
-target_link_libraries(propload PRIVATE propload_table propload_xfoil propload_io Boost::program_options propload_warnings)
+  cli/table_module_loader.cpp)
+add_dependencies(propload propload_xfoil_no_fpe_traps propload_table_commands)
+target_link_libraries(propload PRIVATE propload_cli propload_xfoil propload_io ${CMAKE_DL_LIBS} propload_warnings)
 
 set_target_properties(propload PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
 install(TARGETS propload RUNTIME DESTINATION bin)

@@ -1,6 +1,7 @@
 // propload: steady and unsteady propeller loads from the command line.
-#include "../io/input_error.hpp"
 #include "commands.hpp"
+#include "guarded_run.hpp"
+#include "table_module.hpp"
 
 #include <cstring>
 #include <iostream>
@@ -32,24 +33,20 @@ int main(int argc, char** argv) {
         return argc < 2 ? propload::exit_bad_input : propload::exit_ok;
     }
     const std::string command = argv[1];
-    try {
-        if (command == "eval") return propload::run_eval(argc - 1, argv + 1);
-        if (command == "sweep") return propload::run_sweep(argc - 1, argv + 1);
-        if (command == "best-pitch") return propload::run_best_pitch(argc - 1, argv + 1);
-        if (command == "polar") return propload::run_polar(argc - 1, argv + 1);
-        if (command == "unsteady") return propload::run_unsteady(argc - 1, argv + 1);
-        if (command == "generate") return propload::run_generate(argc - 1, argv + 1);
-        if (command == "inspect") return propload::run_inspect(argc - 1, argv + 1);
-        if (command == "export") return propload::run_export(argc - 1, argv + 1);
-        if (command == "lookup") return propload::run_lookup(argc - 1, argv + 1);
-        std::cerr << "propload: unknown command '" << command << "'\n";
-        print_usage();
-        return propload::exit_bad_input;
-    } catch (const propload::InputError& e) {
-        std::cerr << "propload " << command << ": error: " << e.what() << '\n';
-        return propload::exit_bad_input;
-    } catch (const std::exception& e) {
-        std::cerr << "propload " << command << ": internal error: " << e.what() << '\n';
-        return 3;
+    if (propload::is_table_command(command))
+        return propload::run_table_command(command, argc - 1, argv + 1);
+    const struct {
+        const char* name;
+        propload::CommandFunction run;
+    } model_commands[] = {{"eval", propload::run_eval},
+                          {"sweep", propload::run_sweep},
+                          {"best-pitch", propload::run_best_pitch},
+                          {"polar", propload::run_polar},
+                          {"unsteady", propload::run_unsteady}};
+    for (const auto& c : model_commands) {
+        if (command == c.name) return propload::run_guarded(c.name, c.run, argc - 1, argv + 1);
     }
+    std::cerr << "propload: unknown command '" << command << "'\n";
+    print_usage();
+    return propload::exit_bad_input;
 }

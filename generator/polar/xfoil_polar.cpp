@@ -1,6 +1,7 @@
 #include "xfoil_polar.hpp"
 #include "../model/angle.hpp"
 
+#include "../io/companion_library.hpp"
 #include "../io/input_error.hpp"
 #include "../io/number_table.hpp"
 #include "../io/text_file.hpp"
@@ -58,20 +59,12 @@ std::string normalised_coordinates(const std::string& path, std::string& name) {
     return out.str();
 }
 
-// The trap-neutralising library (xfoil_no_fpe_traps.c): PROPLOAD_XFOIL_SHIM if set, else beside
-// the propload executable (build tree), else in the installed library folder. Empty when none is
-// found; xfoil then runs with its traps, which works on CPUs without AVX-512.
+// The trap-neutralising library (xfoil_no_fpe_traps.c): PROPLOAD_XFOIL_SHIM if set, else the
+// companion library. Empty when none is found; xfoil then runs with its traps, which works on
+// CPUs without AVX-512.
 std::filesystem::path no_fpe_traps_library() {
     if (const char* given = std::getenv("PROPLOAD_XFOIL_SHIM")) return given;
-    std::error_code error;
-    const auto executable = std::filesystem::read_symlink("/proc/self/exe", error);
-    if (error) return {};
-    for (const auto& dir : {executable.parent_path(),
-                            executable.parent_path() / PROPLOAD_XFOIL_SHIM_INSTALL_DIR}) {
-        const auto candidate = dir / PROPLOAD_XFOIL_SHIM_NAME;
-        if (std::filesystem::exists(candidate, error)) return candidate.lexically_normal();
-    }
-    return {};
+    return companion_library(PROPLOAD_XFOIL_SHIM_NAME);
 }
 
 std::vector<double> sweep(double from, double to, double step) {
@@ -185,8 +178,7 @@ XfoilPolar run_xfoil(const XfoilRequest& request, const std::string& program_ver
         throw InputError("xfoil: " + result.airfoil_name + " at Re " + format(request.reynolds) +
                          " converged at " + std::to_string(converged.size()) +
                          " angle(s) only (exit status " + std::to_string(status) +
-                         "); no polar written." + trap_hint + " End of XFOIL's output:\n" +
-                         tail);
+                         "); no polar written." + trap_hint + " End of XFOIL's output:\n" + tail);
     }
 
     std::sort(requested.begin(), requested.end());
