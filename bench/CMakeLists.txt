@@ -15,3 +15,12 @@ add_custom_target(bench
                   COMMAND propload_bench --case ${bench_case} --table ${bench_table} --grid ${bench_grid} --json
                           > ${PROJECT_BINARY_DIR}/bench.json
                   DEPENDS propload_bench ${bench_table} USES_TERMINAL)
+
+# propload_model_accuracy: the direct model against its converged reference at random points of
+# every bundled case (`cmake --build build --target model_accuracy`, about 10 minutes on 2 cores).
+add_executable(propload_model_accuracy model_accuracy.cpp)
+target_link_libraries(propload_model_accuracy PRIVATE propload_io)
+target_include_directories(propload_model_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/generator)
+add_custom_target(model_accuracy
+                  COMMAND propload_model_accuracy ${PROJECT_SOURCE_DIR}
+                  DEPENDS propload_model_accuracy USES_TERMINAL)

@@ -58,26 +58,21 @@ inline constexpr int max_depth = 20;
 inline constexpr int max_azimuth_points = 128;
 inline constexpr int first_folded_intervals = 4; // 8 azimuths on the whole ring, 5 solves
 
-// The error of the finer of two successive levels of a doubled rule, estimated from the change d
-// between them as d r / (1 - r), with r the ratio of the last two changes held in [1/8, 1/2].
-// The integrands are piecewise cubic in the angle of attack (the polars and the blade tables
-// are cubic splines with knots every degree or so), so the rules converge at third to fourth
-// order where the flow is smooth, irregularly, and slower where a section stalls or changes
-// solution branch; r is not taken below 1/8 (third order), the change not below r times the
-// previous change, and before a ratio is known the change itself is the estimate.
+// The error of the finer of two successive levels of a doubled rule, estimated from the changes
+// d_L (between this level and the one before) and d_{L-1}: d_L r / (1 - r) with r = d_L / d_{L-1}
+// held in [1/16, 1/2], and never below d_{L-1} / 16; before two changes are known, d_L itself.
+// The integrands are piecewise cubic in the angle of attack (the polars and blade tables are
+// cubic splines with knots every degree or so) and have kinks where a section stalls, so the
+// rules converge at fourth order at best, often slower and irregularly: a change much smaller
+// than a sixteenth of the one before is two levels erring alike, not convergence.
 class DoublingErrorEstimate {
   public:
     double operator()(double change) {
-        if (previous_change_ == 0.0) {
-            previous_change_ = change;
-            return change;
-        }
-        const double ratio = std::clamp(change / previous_change_, 0.125, 0.5);
-        // A change that is small by accident (two levels erring alike) is not trusted below
-        // ratio * the previous one.
-        const double trusted = std::max(change, ratio * previous_change_);
+        const double previous = previous_change_;
         previous_change_ = change;
-        return trusted * ratio / (1.0 - ratio);
+        if (previous == 0.0) return change;
+        const double ratio = std::clamp(change / previous, 1.0 / 16.0, 0.5);
+        return std::max(change * ratio / (1.0 - ratio), previous / 16.0);
     }
 
   private:
@@ -105,6 +100,17 @@ double relative_change(const Vec& coarse, const Vec& fine, double scale) {
 template <class Magnitudes>
 double largest_of(const Magnitudes& m) {
     return std::max(*std::max_element(m.begin(), m.end()), 1e-300);
+}
+
+// The scale of the Clenshaw-Curtis path's tolerance: the largest component of the integral,
+// not below this fraction of the largest integral of |f_j| (near the windmill state thrust and
+// torque are differences of inboard and outboard loading, and are held to their own small
+// values down to that floor).
+inline constexpr double net_scale_floor = 1e-2;
+
+template <class Vec, class Magnitudes>
+double disk_scale(const Vec& integral, const Magnitudes& l1) {
+    return std::max(largest_of(magnitude(integral)), net_scale_floor * largest_of(l1));
 }
 
 // A component whose magnitude is below 1e-8 of the largest one is zero by symmetry or negligible:
@@ -186,8 +192,7 @@ auto integrate_simpson(F&& f, double a, double b, double tolerance, int fixed_pa
 
 // Clenshaw-Curtis over [0, 1] of f: double -> Vec, doubling the intervals until the estimated
 // error (DoublingErrorEstimate) of every component is within tolerance * scale (scale <= 0: the
-// largest component's integral of |f_j|). Past the last level the interval is handed to adaptive
-// Simpson.
+// current level's disk_scale). Past the last level the interval is handed to adaptive Simpson.
 template <class F>
 auto integrate_clenshaw_curtis(F&& f, double tolerance, IntegrationReport& report,
                                double scale = 0.0) {
@@ -202,7 +207,7 @@ auto integrate_clenshaw_curtis(F&& f, double tolerance, IntegrationReport& repor
             sum = sum + rule.weights[i] * values[i];
             l1 = l1 + rule.weights[i] * magnitude(values[i]);
         }
-        return std::pair{sum, detail::largest_of(l1)};
+        return std::pair{sum, detail::disk_scale(sum, l1)};
     };
     auto previous = weighted(clenshaw_curtis_rule(0)).first;
     detail::DoublingErrorEstimate error_of;
@@ -278,10 +283,10 @@ auto integrate_ring(Pair&& pair, const IntegrationSettings& settings, Integratio
 // needs deep refinement at the tip.
 //
 // Clenshaw-Curtis path: the error of every component is held within tol * S, S the largest
-// component's magnitude over the disk (int |ring_j| dt). For rings over gamma a pilot pass (the
-// first level, with rings of 8 azimuths) measures S first; every ring and the radial rule then
-// get the same absolute allowance, tol * S / 2 each, so that the rings near the hub, which carry
-// little of the load, are resolved only as far as the total needs.
+// component of the integral (disk_scale). For rings over gamma a pilot pass (the first level,
+// with rings of 8 azimuths) measures S first; every ring and the radial rule then get the same
+// absolute allowance, tol * S, so that the rings near the hub, which carry little of the load,
+// are resolved only as far as the total needs.
 template <class RingIntegral>
 auto integrate_over_radius(RingIntegral&& ring_integral, double x_hub,
                            const IntegrationSettings& settings, IntegrationReport& report) {
@@ -307,20 +312,20 @@ auto integrate_over_radius(RingIntegral&& ring_integral, double x_hub,
         pilot_settings.fixed_azimuth_points = 8;
         const auto& pilot = clenshaw_curtis_rule(0);
         using Vec = std::decay_t<decltype(ring_at(0.0, settings, 0.0))>;
+        std::optional<Vec> integral;
         std::optional<decltype(magnitude(std::declval<Vec>()))> magnitudes;
         for (std::size_t i = 0; i < pilot.nodes.size(); ++i) {
             const double t = pilot.nodes[i];
-            const auto m =
-                (pilot.weights[i] * jacobian(t)) * magnitude(ring_at(x_of(t), pilot_settings, 0.0));
-            magnitudes = magnitudes ? *magnitudes + m : m;
+            const auto ring =
+                (pilot.weights[i] * jacobian(t)) * ring_at(x_of(t), pilot_settings, 0.0);
+            integral = integral ? *integral + ring : ring;
+            magnitudes = magnitudes ? *magnitudes + magnitude(ring) : magnitude(ring);
         }
-        const double scale = detail::largest_of(*magnitudes);
-        IntegrationSettings half = settings;
-        half.tolerance = 1.0 * settings.tolerance;
+        const double scale = detail::disk_scale(*integral, *magnitudes);
         const auto over_t = [&](double t) {
-            return jacobian(t) * ring_at(x_of(t), half, scale / (1.0 - x_hub));
+            return jacobian(t) * ring_at(x_of(t), settings, scale / (1.0 - x_hub));
         };
-        return integrate_clenshaw_curtis(over_t, half.tolerance, report, scale);
+        return integrate_clenshaw_curtis(over_t, settings.tolerance, report, scale);
     }
 }
 
