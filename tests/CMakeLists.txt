@@ -21,6 +21,7 @@ propload_test(test_validation_axial)
 propload_test(test_unsteady)
 propload_test(test_runtime_lookup)
 propload_test(test_runtime_tables)
+propload_test(test_runtime_hostile)
 
 # The CLI: exit codes and messages (tests/cli/expect.sh CODE REGEX -- command...).
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
@@ -101,6 +102,29 @@ add_test(NAME validation_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_
          $<TARGET_FILE:propload> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validation_report)
 propload_cli(lookup 0 "CFx +[-0-9.e+]+ +[-0-9.e+]+ " lookup --table ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5 --case ${thesis} --J 0.9 --pitch-deg 25 --alpha-deg 5)
 set_tests_properties(cli_lookup PROPERTIES FIXTURES_REQUIRED runtime_table)
+
+# Hostile copies of a good table (tests/hostile/damage_table.py): refused with exit 2 and a message.
+macro(propload_hostile_table defect regex)
+  add_test(NAME hostile_table_${defect} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_tables.sh
+           $<TARGET_FILE:propload> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5
+           ${CMAKE_CURRENT_BINARY_DIR}/hostile_tables ${defect} "${regex}")
+  set_tests_properties(hostile_table_${defect} PROPERTIES FIXTURES_REQUIRED runtime_table)
+endmacro()
+propload_hostile_table(schema_array "not a propload table")
+propload_hostile_table(schema_fixed_array "not a propload table")
+propload_hostile_table(version_array "unsupported table format version")
+propload_hostile_table(status_larger "/steady/status: size does not match its axes")
+propload_hostile_table(inf_value "table 0: point 0 holds a value that is not finite")
+propload_hostile_table(nan_derivative "table 1: point 0 holds a value that is not finite")
+propload_hostile_table(huge_axis "axis /axes/J has 67108864 points .1 to 100000.")
+propload_hostile_table(subnormal_axis "axis /axes/alpha: cell 0 is too narrow")
+propload_hostile_table(float32_coefficients "/steady/coefficients: element type is not float64")
+propload_hostile_table(integer_status "/steady/status: element type is not uint8")
+propload_hostile_table(integer_axis "/axes/pitch: element type is not float64")
+propload_hostile_table(compound_names "/unsteady/d_beta: element type is not a compound of float64 fields r and i")
+propload_hostile_table(external_storage "/steady/coefficients: data held in an external file")
+propload_hostile_table(missing_d_alpha "missing dataset /unsteady/d_alpha")
+propload_hostile_table(missing_unsteady_group "missing dataset /unsteady/d_alpha")
 
 # The XFOIL pipeline (skipped when xfoil or xvfb-run is missing).
 foreach(t lift_slope regenerate no_convergence missing_xfoil bad_coordinates)

@@ -4,6 +4,7 @@
 #include "hdf5_attributes.hpp"
 #include "table_file.hpp"
 #include "table_format_v1.hpp"
+#include "table_limits.hpp"
 
 #include <hdf5.h>
 
@@ -33,7 +34,7 @@ TableSummary summarise_table(const std::string& path) {
     s.case_name = rt::read_string_attribute(file, "case_name").value_or("");
     s.case_sha256 = rt::read_string_attribute(file, "case_sha256").value_or("");
     s.grid_sha256 = rt::read_string_attribute(file, "grid_sha256").value_or("");
-    s.options = rt::read_string_attribute(file, "options").value_or("");
+    s.options = rt::read_string_attribute(file, v1::attr_options).value_or("");
     for (int a = 0; a < 5; ++a) {
         const std::string name = std::string(v1::axes_group) + "/" + v1::axis_names[a];
         if (H5Lexists(file, v1::axes_group, H5P_DEFAULT) <= 0 ||
@@ -43,10 +44,13 @@ TableSummary summarise_table(const std::string& path) {
         const hid_t space = H5Dget_space(d);
         TableSummary::Axis axis{
             v1::axis_names[a], rt::read_string_attribute(d, "units").value_or(""), {}};
-        axis.values.resize(
-            static_cast<std::size_t>(std::max<hssize_t>(H5Sget_simple_extent_npoints(space), 0)));
-        if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, axis.values.data()) < 0)
-            axis.values.clear();
+        const hssize_t n = H5Sget_simple_extent_npoints(space);
+        if (n > 0 && static_cast<std::size_t>(n) <= rt::max_axis_points) { // else shown empty
+            axis.values.resize(static_cast<std::size_t>(n));
+            if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, axis.values.data()) <
+                0)
+                axis.values.clear();
+        }
         H5Sclose(space);
         H5Dclose(d);
         s.axes.push_back(axis);
@@ -71,14 +75,17 @@ TableSummary summarise_table(const std::string& path) {
         if (H5Lexists(file, status, H5P_DEFAULT) > 0) {
             const hid_t st = H5Dopen2(file, status, H5P_DEFAULT);
             const hid_t space = H5Dget_space(st);
-            std::vector<unsigned char> v(static_cast<std::size_t>(
-                std::max<hssize_t>(H5Sget_simple_extent_npoints(space), 0)));
-            if (H5Dread(st, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0) {
+            const hssize_t n = H5Sget_simple_extent_npoints(space);
+            std::vector<unsigned char> v;
+            if (n > 0 && static_cast<std::size_t>(n) <= rt::max_table_points)
+                v.resize(static_cast<std::size_t>(n));
+            if (!v.empty() &&
+                H5Dread(st, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0) {
                 for (const auto x : v) {
                     (x == 0 ? ds.not_computed : x == 1 ? ds.converged : ds.flagged) += 1;
                 }
             } else {
-                ds.not_computed = -1; // unreadable
+                ds.not_computed = -1; // unreadable, or too large
             }
             H5Sclose(space);
             H5Dclose(st);

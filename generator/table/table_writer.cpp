@@ -202,7 +202,7 @@ TableWriter TableWriter::create(const std::string& path, const GridSpec& grid,
     write_string_attribute(f, "grid_file", p.grid_path);
     write_string_attribute(f, "grid_xml", p.grid_xml);
     write_string_attribute(f, "grid_sha256", p.grid_sha256);
-    write_string_attribute(f, "options", p.options_json);
+    write_string_attribute(f, v1::attr_options, p.options_json);
     write_number_attribute(f, "blade_angle_075R_at_zero_pitch", H5T_NATIVE_DOUBLE,
                            &p.blade_angle_075_at_zero_pitch_rad, 1);
 
@@ -267,7 +267,7 @@ TableWriter TableWriter::resume(const std::string& path, const GridSpec& grid,
     if (rt::read_string_attribute(f, "grid_sha256") != p.grid_sha256) {
         throw InputError(path + ": made from another grid file (SHA-256 differs); cannot resume");
     }
-    if (rt::read_string_attribute(f, "options") != p.options_json) {
+    if (rt::read_string_attribute(f, v1::attr_options) != p.options_json) {
         throw InputError(path + ": made with other options; cannot resume");
     }
     const hsize_t nJ = grid.advance_ratio.size(), np = grid.pitch_rad.size(),

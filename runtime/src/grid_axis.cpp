@@ -1,8 +1,29 @@
 #include "grid_axis.hpp"
 
+#include "table_limits.hpp"
+
+#include <algorithm>
 #include <cmath>
 
 namespace propload::rt {
+
+std::string axis_problem(const std::vector<double>& b) {
+    if (b.empty()) return "no breakpoints";
+    if (b.size() > max_axis_points)
+        return std::to_string(b.size()) + " breakpoints (at most " +
+               std::to_string(max_axis_points) + ")";
+    for (std::size_t i = 0; i < b.size(); ++i) {
+        if (!std::isfinite(b[i])) return "breakpoint " + std::to_string(i) + " is not finite";
+        if (i == 0) continue;
+        const double width = b[i] - b[i - 1];
+        if (!(width > 0.0)) return "breakpoints do not increase strictly";
+        const double magnitude = std::max(std::abs(b[i]), std::abs(b[i - 1]));
+        if (!std::isnormal(width) || !std::isfinite(1.0 / width) || width < 1e-12 * magnitude)
+            return "cell " + std::to_string(i - 1) + " is too narrow to resolve";
+    }
+    if (!std::isfinite(b.back() - b.front())) return "the span is not finite";
+    return "";
+}
 
 GridAxis::GridAxis(std::vector<double> breakpoints) : breakpoints_(std::move(breakpoints)) {
     const std::size_t n = breakpoints_.size();
@@ -25,7 +46,10 @@ unsigned GridAxis::search(double x, unsigned* hint, unsigned* comparisons) const
     unsigned cell = 0;
     if (uniform_) {
         const double c = std::floor((x - breakpoints_.front()) * inverse_step_);
-        cell = c <= 0.0 ? 0u : c >= last_cell ? last_cell : static_cast<unsigned>(c);
+        // Written so that no NaN or out-of-range value reaches the cast.
+        cell = c >= static_cast<double>(last_cell) ? last_cell
+               : c > 0.0                           ? static_cast<unsigned>(c)
+                                                   : 0u;
         // Round-off at a breakpoint: step to the cell that really holds x.
         ++count;
         if (cell < last_cell && x >= breakpoints_[cell + 1]) {

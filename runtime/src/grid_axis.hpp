@@ -3,6 +3,7 @@
 // A uniform axis is located by arithmetic; any other by a hint check and a binary search, so a
 // lookup takes at most ceil(log2 n) + 3 comparisons per axis. No allocation.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace propload::rt {
@@ -14,11 +15,15 @@ struct CellPosition {
     unsigned flags;  // 1 below, 2 above, 4 NaN
 };
 
+// Why breakpoints cannot make an axis (empty, too many, not finite, not strictly increasing, or
+// cells too narrow to resolve in double precision: a width below 1e-12 of the breakpoints'
+// magnitude, or subnormal); empty when they can.
+std::string axis_problem(const std::vector<double>& breakpoints);
+
 class GridAxis {
   public:
     GridAxis() = default;
-    explicit GridAxis(
-        std::vector<double> breakpoints); // precondition: strictly increasing, non-empty
+    explicit GridAxis(std::vector<double> breakpoints); // precondition: axis_problem is empty
 
     inline CellPosition locate(double x, bool extrapolate, unsigned* hint) const;
 

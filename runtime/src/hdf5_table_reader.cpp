@@ -1,11 +1,16 @@
 // HDF5 table format version 1 into the runtime's tables (HDF5's C API only). Refuses foreign,
-// truncated, incomplete or corrupted files (Fletcher32 checksums are verified on read).
+// truncated, incomplete or corrupted files (Fletcher32 checksums are verified on read), and
+// layouts the writer never makes: other element types, external or virtual storage, shapes
+// that disagree with the axes, datasets missing that the options say the file holds.
 #include "hdf5_attributes.hpp"
 #include "table_file.hpp"
 #include "table_format_v1.hpp"
+#include "table_limits.hpp"
 
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -18,48 +23,126 @@ namespace v1 = propload::table_v1;
 struct Handle {
     hid_t id = H5I_INVALID_HID;
     herr_t (*close)(hid_t) = nullptr;
+    Handle() = default;
+    Handle(hid_t i, herr_t (*c)(hid_t)) : id(i), close(c) {}
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+    void reset(hid_t i, herr_t (*c)(hid_t)) {
+        if (id >= 0 && close) close(id);
+        id = i;
+        close = c;
+    }
     ~Handle() {
         if (id >= 0 && close) close(id);
     }
 };
 
+bool is_float64(hid_t type) {
+    return H5Tget_class(type) == H5T_FLOAT && H5Tget_size(type) == sizeof(double);
+}
+
+// The element type the writer gives each kind of dataset.
+enum class Element { float64, complex128, uint8 };
+
+std::string element_problem(hid_t dataset, Element expected) {
+    Handle type{H5Dget_type(dataset), H5Tclose};
+    if (type.id < 0) return "cannot read its element type";
+    switch (expected) {
+    case Element::float64:
+        return is_float64(type.id) ? "" : "element type is not float64";
+    case Element::uint8:
+        return H5Tget_class(type.id) == H5T_INTEGER && H5Tget_size(type.id) == 1
+                   ? ""
+                   : "element type is not uint8";
+    case Element::complex128:
+        if (H5Tget_class(type.id) != H5T_COMPOUND || H5Tget_nmembers(type.id) != 2)
+            return "element type is not a compound of r and i";
+        for (unsigned m = 0; m < 2; ++m) {
+            char* name = H5Tget_member_name(type.id, m);
+            const bool named = name && std::strcmp(name, m == 0 ? "r" : "i") == 0;
+            H5free_memory(name);
+            Handle member{H5Tget_member_type(type.id, m), H5Tclose};
+            if (!named || member.id < 0 || !is_float64(member.id))
+                return "element type is not a compound of float64 fields r and i";
+        }
+        return "";
+    }
+    return "unknown element type";
+}
+
+// Storage in this file only: no external files, no virtual datasets.
+std::string storage_problem(hid_t dataset) {
+    Handle dcpl{H5Dget_create_plist(dataset), H5Pclose};
+    if (dcpl.id < 0) return "cannot read its storage properties";
+    if (H5Pget_external_count(dcpl.id) != 0) return "data held in an external file are refused";
+    const H5D_layout_t layout = H5Pget_layout(dcpl.id);
+    if (layout != H5D_CONTIGUOUS && layout != H5D_CHUNKED && layout != H5D_COMPACT)
+        return "virtual or unknown storage layout";
+    return "";
+}
+
+// Opens a dataset and checks its element type, storage and rank; dims receives its shape.
+std::string open_dataset(hid_t file, const std::string& path, Element element, int rank,
+                         Handle& dataset, hsize_t* dims) {
+    if (H5Lexists(file, path.c_str(), H5P_DEFAULT) <= 0) return "missing dataset " + path;
+    dataset.reset(H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose);
+    if (dataset.id < 0) return "cannot open dataset " + path;
+    if (auto p = element_problem(dataset.id, element); !p.empty()) return path + ": " + p;
+    if (auto p = storage_problem(dataset.id); !p.empty()) return path + ": " + p;
+    Handle space{H5Dget_space(dataset.id), H5Sclose};
+    if (H5Sget_simple_extent_ndims(space.id) != rank)
+        return path + " is not " + std::to_string(rank) + "-D";
+    H5Sget_simple_extent_dims(space.id, dims, nullptr);
+    return "";
+}
+
 std::string read_axis(hid_t file, int index, std::vector<double>& values) {
     const std::string path = std::string(v1::axes_group) + "/" + v1::axis_names[index];
-    Handle d{H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose};
-    if (d.id < 0) return "missing axis " + path;
-    Handle space{H5Dget_space(d.id), H5Sclose};
-    if (H5Sget_simple_extent_ndims(space.id) != 1) return "axis " + path + " is not 1-D";
+    Handle d;
     hsize_t n = 0;
-    H5Sget_simple_extent_dims(space.id, &n, nullptr);
+    if (auto p = open_dataset(file, path, Element::float64, 1, d, &n); !p.empty()) return p;
+    if (n == 0 || n > max_axis_points)
+        return "axis " + path + " has " + std::to_string(n) + " points (1 to " +
+               std::to_string(max_axis_points) + ")";
     values.resize(n);
-    if (n == 0 ||
-        H5Dread(d.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
+    if (H5Dread(d.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
         return "cannot read axis " + path;
-    }
+    if (auto p = axis_problem(values); !p.empty()) return "axis " + path + ": " + p;
     return "";
 }
 
 // Reads a [n0][n1][n2][n3][6] dataset (real, or compound r/i) and its status.
 std::string read_table(hid_t file, const char* data_path, const char* status_path, int last_axis,
                        bool complex, LookupTable& table) {
+    std::size_t points = 1;
     for (int a = 0; a < 4; ++a) {
         std::vector<double> b;
         if (auto p = read_axis(file, a == 3 ? last_axis : a, b); !p.empty()) return p;
+        points *= b.size();
+        if (points > max_table_points)
+            return std::string(data_path) + ": its axes make more than " +
+                   std::to_string(max_table_points) + " points";
         table.axes[a] = GridAxis(std::move(b));
     }
     table.components = complex ? 12 : 6;
-    Handle d{H5Dopen2(file, data_path, H5P_DEFAULT), H5Dclose};
-    if (d.id < 0) return std::string("missing dataset ") + data_path;
-    Handle space{H5Dget_space(d.id), H5Sclose};
+    Handle d;
     hsize_t dims[5] = {};
-    if (H5Sget_simple_extent_ndims(space.id) != 5) return std::string(data_path) + " is not 5-D";
-    H5Sget_simple_extent_dims(space.id, dims, nullptr);
+    if (auto p = open_dataset(file, data_path, complex ? Element::complex128 : Element::float64, 5,
+                              d, dims);
+        !p.empty())
+        return p;
     for (int a = 0; a < 4; ++a) {
         if (dims[a] != table.axes[a].size())
             return std::string(data_path) + ": size does not match its axes";
     }
     if (dims[4] != 6) return std::string(data_path) + ": last dimension must be 6";
-    table.values.resize(table.point_count() * table.components);
+    Handle s;
+    hsize_t status_dims[4] = {};
+    if (auto p = open_dataset(file, status_path, Element::uint8, 4, s, status_dims); !p.empty())
+        return p;
+    if (!std::equal(status_dims, status_dims + 4, dims))
+        return std::string(status_path) + ": size does not match its axes";
+    table.values.resize(points * table.components);
     herr_t read = -1;
     if (complex) {
         Handle type{H5Tcreate(H5T_COMPOUND, 2 * sizeof(double)), H5Tclose};
@@ -72,9 +155,7 @@ std::string read_table(hid_t file, const char* data_path, const char* status_pat
     if (read < 0)
         return std::string(data_path) +
                ": cannot read (corrupted chunk: checksum error, or truncated file)";
-    Handle s{H5Dopen2(file, status_path, H5P_DEFAULT), H5Dclose};
-    if (s.id < 0) return std::string("missing dataset ") + status_path;
-    table.status.resize(table.point_count());
+    table.status.resize(points);
     if (H5Dread(s.id, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, table.status.data()) < 0) {
         return std::string(status_path) + ": cannot read (corrupted or truncated)";
     }
@@ -83,6 +164,14 @@ std::string read_table(hid_t file, const char* data_path, const char* status_pat
             return std::string(status_path) + ": the table holds points not computed";
     }
     return "";
+}
+
+// A table must be read when its group exists or the options attribute (JSON, written by the
+// generator) says the file holds it: a damaged link name cannot make it vanish unnoticed.
+bool table_expected(hid_t file, const char* group, const std::optional<std::string>& options,
+                    const char* key) {
+    return H5Lexists(file, group, H5P_DEFAULT) > 0 ||
+           (options && options->find("\"" + std::string(key) + "\": true") != std::string::npos);
 }
 
 } // namespace
@@ -104,18 +193,18 @@ std::string load_hdf5_table(const std::string& path, TableSet& set) {
         return "incomplete table (root attribute 'complete' is not 1): finish it with propload "
                "generate --resume";
     }
+    const auto options = read_string_attribute(file.id, v1::attr_options);
     TableSet result;
-    if (H5Lexists(file.id, v1::steady_group, H5P_DEFAULT) > 0) {
+    if (table_expected(file.id, v1::steady_group, options, "steady")) {
         LookupTable t;
         if (auto p = read_table(file.id, v1::steady_coefficients, v1::steady_status, 3, false, t);
             !p.empty())
             return p;
         result.tables[0] = std::move(t);
     }
-    if (H5Lexists(file.id, v1::unsteady_group, H5P_DEFAULT) > 0) {
+    if (table_expected(file.id, v1::unsteady_group, options, "unsteady")) {
         const char* names[2] = {v1::unsteady_d_alpha, v1::unsteady_d_beta};
         for (int k = 0; k < 2; ++k) {
-            if (H5Lexists(file.id, names[k], H5P_DEFAULT) <= 0) continue;
             LookupTable t;
             if (auto p = read_table(file.id, names[k], v1::unsteady_status, 4, true, t); !p.empty())
                 return p;

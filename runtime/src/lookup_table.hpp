@@ -11,7 +11,6 @@
 namespace propload::rt {
 
 inline constexpr std::size_t axis_count = 4;
-inline constexpr std::size_t max_components = 12;
 
 enum PointStatus : std::uint8_t { not_computed = 0, converged = 1, flagged = 2 };
 

@@ -1,5 +1,7 @@
 #include "rt_binary.hpp"
 
+#include "table_limits.hpp"
+
 #include <cstdint>
 #include <cstring>
 
@@ -50,6 +52,7 @@ class Reader {
         return true;
     }
     std::size_t position() const { return pos_; }
+    std::size_t remaining() const { return size_ - pos_; }
 
   private:
     const unsigned char* data_;
@@ -127,29 +130,30 @@ std::string from_rt_binary(const unsigned char* data, std::size_t size, TableSet
         }
         if (!r.get(pad) || kind >= table_kind_count || result.tables[kind])
             return "bad table header";
+        if (components != (kind == 0 ? 6u : 12u)) return "bad component count";
         LookupTable t;
         t.components = components;
+        // Sizes are checked against the bytes present before anything is allocated.
         std::size_t points = 1;
         for (std::size_t a = 0; a < axis_count; ++a) {
-            if (sizes[a] == 0 || sizes[a] > (1u << 20)) return "bad axis size";
+            if (sizes[a] == 0 || sizes[a] > max_axis_points) return "bad axis size";
+            if (r.remaining() / sizeof(double) < sizes[a]) return "truncated axes";
             std::vector<double> b(sizes[a]);
-            for (auto& v : b) {
-                if (!r.get(v)) return "truncated axes";
-            }
-            points *= sizes[a];
+            for (auto& v : b)
+                r.get(v);
+            points *= sizes[a]; // at most max_table_points * max_axis_points: no overflow
+            if (points > max_table_points) return "table too large";
             t.axes[a] = GridAxis(std::move(b));
         }
-        if (points > (std::size_t{1} << 32) || components > max_components)
-            return "table too large";
+        if (r.remaining() < points) return "truncated status";
         t.status.resize(points);
-        for (auto& s : t.status) {
-            if (!r.get(s)) return "truncated status";
-        }
+        for (auto& s : t.status)
+            r.get(s);
         if (!r.skip((8 - r.position() % 8) % 8)) return "truncated status";
+        if (r.remaining() / sizeof(double) / components < points) return "truncated values";
         t.values.resize(points * components);
-        for (auto& v : t.values) {
-            if (!r.get(v)) return "truncated values";
-        }
+        for (auto& v : t.values)
+            r.get(v);
         result.tables[kind] = std::move(t);
     }
     if (r.position() + sizeof(std::uint64_t) != size) return "trailing bytes";

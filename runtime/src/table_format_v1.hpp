@@ -25,5 +25,6 @@ inline constexpr const char* unsteady_status = "/unsteady/status";
 inline constexpr const char* attr_schema = "schema";
 inline constexpr const char* attr_schema_version = "schema_version";
 inline constexpr const char* attr_complete = "complete";
+inline constexpr const char* attr_options = "options"; // JSON; "steady"/"unsteady": which tables
 
 } // namespace propload::table_v1

@@ -1,5 +1,7 @@
 #include "table_set.hpp"
 
+#include "table_limits.hpp"
+
 #include <cmath>
 
 namespace propload::rt {
@@ -13,20 +15,27 @@ std::string validate(const TableSet& set) {
         const std::size_t expected_components = k == 0 ? 6 : 12;
         if (t->components != expected_components)
             return "table " + std::to_string(k) + ": wrong component count";
+        const std::string table = "table " + std::to_string(k);
+        std::size_t points = 1;
         for (std::size_t a = 0; a < axis_count; ++a) {
             const auto& b = t->axes[a].breakpoints();
-            if (b.empty())
-                return "table " + std::to_string(k) + ": empty axis " + std::to_string(a);
-            for (std::size_t i = 0; i < b.size(); ++i) {
-                if (!std::isfinite(b[i]) || (i > 0 && !(b[i] > b[i - 1]))) {
-                    return "table " + std::to_string(k) + ": axis " + std::to_string(a) +
-                           " is not strictly increasing";
-                }
-            }
+            if (auto problem = axis_problem(b); !problem.empty())
+                return table + ": axis " + std::to_string(a) + ": " + problem;
+            points *= b.size(); // at most max_table_points * max_axis_points: no overflow
+            if (points > max_table_points)
+                return table + ": more than " + std::to_string(max_table_points) + " points";
         }
-        if (t->status.size() != t->point_count() ||
-            t->values.size() != t->point_count() * t->components) {
-            return "table " + std::to_string(k) + ": data size does not match its axes";
+        if (t->status.size() != points || t->values.size() != points * t->components)
+            return table + ": data size does not match its axes";
+        for (std::size_t p = 0; p < points; ++p) {
+            if (t->status[p] != converged && t->status[p] != flagged)
+                return table + ": point " + std::to_string(p) + " was not computed (status " +
+                       std::to_string(t->status[p]) + ")";
+        }
+        for (std::size_t i = 0; i < t->values.size(); ++i) {
+            if (!std::isfinite(t->values[i]))
+                return table + ": point " + std::to_string(i / t->components) +
+                       " holds a value that is not finite";
         }
     }
     return any ? "" : "no table in the file";

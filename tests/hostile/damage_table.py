@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""Makes a hostile copy of a good propload table: damage_table.py GOOD.h5 OUT.h5 DEFECT.
+
+Each defect is one of the layouts or contents issue 13 found accepted, crashing or costly; the
+tests expect propload to refuse the result with exit 2 and a message (hostile_tables.sh)."""
+import shutil
+import sys
+
+import h5py
+import numpy as np
+
+good, out, defect = sys.argv[1:4]
+shutil.copyfile(good, out)
+
+
+def replace(f, path, data=None, **create):
+    """Deletes the dataset at path and writes another in its place."""
+    del f[path]
+    return f.create_dataset(path, data=data, **create)
+
+
+with h5py.File(out, "r+") as f:
+    vlen = h5py.string_dtype("utf-8")
+    if defect == "schema_array":  # a string attribute with 2 elements (variable length)
+        f.attrs.create("schema", ["propload-table", "propload-table"], dtype=vlen)
+    elif defect == "schema_fixed_array":  # the same with fixed-length strings
+        f.attrs.create("schema", np.array([b"propload-table"] * 3, dtype="S16"))
+    elif defect == "version_array":  # an integer attribute with 4 elements
+        f.attrs.create("schema_version", np.array([1, 1, 1, 1], dtype=np.int32))
+    elif defect == "status_larger":  # a status dataset larger than its axes
+        shape = f["/steady/status"].shape
+        replace(f, "/steady/status", np.ones((shape[0] + 7,) + shape[1:], dtype=np.uint8))
+    elif defect == "inf_value":  # a value that is not finite, status converged
+        d = f["/steady/coefficients"]
+        d[0, 0, 0, 0, 0] = np.inf
+    elif defect == "nan_derivative":
+        d = f["/unsteady/d_alpha"]  # h5py reads the compound {r, i} as complex
+        d[0, 0, 0, 0, 0] = complex(np.nan, d[0, 0, 0, 0, 0].imag)
+    elif defect == "huge_axis":  # 2^26 breakpoints that cost 1 GB to read, 8 MB on disk
+        replace(f, "/axes/J", shape=(1 << 26,), dtype=np.float64, chunks=(1 << 20,))
+    elif defect == "subnormal_axis":  # cells of subnormal width
+        n = f["/axes/alpha"].shape[0]
+        replace(f, "/axes/alpha", np.arange(n) * 5e-324)
+    elif defect == "float32_coefficients":
+        data = f["/steady/coefficients"][...]
+        replace(f, "/steady/coefficients", data.astype(np.float32), chunks=True)
+    elif defect == "integer_status":
+        data = f["/steady/status"][...]
+        replace(f, "/steady/status", data.astype(np.int64), chunks=True)
+    elif defect == "integer_axis":
+        data = f["/axes/pitch"][...]
+        replace(f, "/axes/pitch", (data * 100).astype(np.int32))
+    elif defect == "compound_names":  # fields a and b instead of r and i
+        data = f["/unsteady/d_beta"][...]
+        other = np.dtype([("a", np.float64), ("b", np.float64)])
+        replace(f, "/unsteady/d_beta", np.rec.fromarrays([data.real, data.imag], dtype=other),
+                chunks=True)
+    elif defect == "external_storage":  # the values held in another file
+        data = f["/steady/coefficients"][...]
+        with open(out + ".external", "wb") as e:
+            e.write(data.astype("<f8").tobytes())
+        replace(f, "/steady/coefficients", shape=data.shape, dtype="<f8",
+                external=[(out + ".external", 0, h5py.h5f.UNLIMITED)])
+    elif defect == "missing_d_alpha":  # a damaged link name: the dataset can no longer be found
+        f.move("/unsteady/d_alpha", "/unsteady/d_alphb")
+    elif defect == "missing_unsteady_group":
+        f.move("/unsteady", "/unstebdy")
+    else:
+        sys.exit("unknown defect " + defect)
