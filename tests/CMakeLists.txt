@@ -22,6 +22,7 @@ propload_test(test_unsteady)
 propload_test(test_runtime_lookup)
 propload_test(test_runtime_tables)
 propload_test(test_runtime_hostile)
+propload_test(test_converged_is_finite)
 
 # The CLI: exit codes and messages (tests/cli/expect.sh CODE REGEX -- command...).
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
@@ -102,6 +103,12 @@ add_test(NAME validation_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_
          $<TARGET_FILE:propload> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validation_report)
 propload_cli(lookup 0 "CFx +[-0-9.e+]+ +[-0-9.e+]+ " lookup --table ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5 --case ${thesis} --J 0.9 --pitch-deg 25 --alpha-deg 5)
 set_tests_properties(cli_lookup PROPERTIES FIXTURES_REQUIRED runtime_table)
+
+# Hostile inputs and values (tests/hostile/hostile_inputs.sh): exit 2 with a located message.
+foreach(t entity_expansion dev_zero grid_row_count_wrap grid_too_many_points grid_beyond_the_model values_beyond_the_model)
+  add_test(NAME hostile_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_inputs.sh $<TARGET_FILE:propload>
+                                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hostile_${t} ${t})
+endforeach()
 
 # Hostile copies of a good table (tests/hostile/damage_table.py): refused with exit 2 and a message.
 macro(propload_hostile_table defect regex)

@@ -66,8 +66,8 @@ bool parse_command_line(int argc, char** argv, const po::options_description& op
 
 SteadyOptions steady_options(const PointArguments& args) {
     SteadyOptions options;
-    if (!(args.tolerance > 0.0 && args.tolerance < 0.1))
-        throw InputError("--tol must lie in (0, 0.1)");
+    if (!(args.tolerance >= min_tolerance && args.tolerance < max_tolerance))
+        throw InputError("--tol must lie in [1e-7, 0.1)");
     options.integration.tolerance = args.tolerance;
     if (args.azimuth_rule == "periodic")
         options.integration.azimuth_rule = AzimuthRule::periodic_trapezoid;
@@ -88,6 +88,7 @@ PointAxes point_axes(const PointArguments& args, bool ranges_allowed) {
     axes.advance_ratio = values(args.advance_ratio, "J", ranges_allowed, 1.0);
     for (const double J : axes.advance_ratio) {
         if (J < 0.0) throw InputError("--J must not be negative");
+        if (J > max_advance_ratio) throw InputError("--J must not exceed 20");
     }
     axes.pitch_from_beta75 = !args.beta75_deg.empty();
     axes.pitch_rad = axes.pitch_from_beta75

@@ -47,6 +47,7 @@ int run_unsteady(int argc, char** argv) {
     const auto frequencies = parse_value_range(freq_text, "freq");
     for (const double f : frequencies) {
         if (f < 0.0) throw InputError("--freq must not be negative");
+        if (f > max_frequency_ratio) throw InputError("--freq (f/n) must not exceed 100");
     }
     const auto axes = point_axes(args, false);
     const auto steady_opts = steady_options(args);

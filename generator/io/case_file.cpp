@@ -63,6 +63,8 @@ CaseFile read_case_file(const std::string& path) {
     geometry.tip_radius_m = reader.number(geometry_node, "tipRadius");
     if (!(geometry.hub_radius_m > 0.0))
         reader.fail(geometry_node, "hubRadius must be positive (metres)");
+    if (geometry.tip_radius_m > max_tip_radius_m)
+        reader.fail(geometry_node, "tipRadius must not exceed 50 (metres)");
     if (!(geometry.tip_radius_m > geometry.hub_radius_m)) {
         reader.fail(geometry_node, "hubRadius must be smaller than tipRadius");
     }

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 namespace propload {
 
@@ -14,9 +13,18 @@ std::string read_text_file(const std::string& path, const std::string& what) {
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw InputError(located(path, 0, "cannot open " + what + ": " + std::strerror(errno)));
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
+    // Read in pieces up to the limit, so that /dev/zero or a FIFO costs bounded memory and time.
+    std::string text;
+    char piece[65536];
+    while (in.read(piece, sizeof piece) || in.gcount() > 0) {
+        text.append(piece, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > max_text_file_bytes)
+            throw InputError(located(path, 0,
+                                     what + " larger than " +
+                                         std::to_string(max_text_file_bytes >> 20) + " MiB"));
+    }
+    if (in.bad()) throw InputError(located(path, 0, "cannot read " + what));
+    return text;
 }
 
 void write_text_file_atomically(const std::string& path, const std::string& contents) {

@@ -3,6 +3,7 @@
 #include "input_error.hpp"
 #include "text_file.hpp"
 
+#include <libxml/SAX2.h>
 #include <libxml/parser.h>
 
 #include <charconv>
@@ -10,12 +11,46 @@
 
 namespace propload {
 
+namespace {
+
+// Entity declarations stop the parse: the inputs need none, and a few kilobytes of them can
+// expand to gigabytes (libxml2 substitutes entities in attribute values while it parses).
+struct EntityRefusal {
+    long line = 0; // of the first declaration; 0 when there is none
+};
+
+void refuse_entity(void* context, const xmlChar*, int, const xmlChar*, const xmlChar*, xmlChar*) {
+    auto* parser = static_cast<xmlParserCtxtPtr>(context);
+    auto* refusal = static_cast<EntityRefusal*>(parser->_private);
+    if (refusal->line == 0) refusal->line = xmlSAX2GetLineNumber(context);
+    xmlStopParser(parser);
+}
+
+struct ParserDeleter {
+    void operator()(xmlParserCtxt* c) const { xmlFreeParserCtxt(c); }
+};
+
+} // namespace
+
 XmlDocument::XmlDocument(const std::string& path, const char* root_name, const char* what)
     : path_(path), text_(read_text_file(path, what)) {
-    doc_.reset(xmlReadMemory(text_.data(), static_cast<int>(text_.size()), path.c_str(), nullptr,
-                             XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
+    const std::unique_ptr<xmlParserCtxt, ParserDeleter> parser(xmlNewParserCtxt());
+    if (!parser) throw InputError(located(path, 0, "cannot start the XML parser"));
+    EntityRefusal refusal;
+    parser->_private = &refusal;
+    parser->sax->entityDecl = refuse_entity;
+    // No XML_PARSE_NOENT (no substitution into the tree) and no XML_PARSE_HUGE (libxml2's own
+    // limits on depth, text and amplification stay on).
+    doc_.reset(xmlCtxtReadMemory(parser.get(), text_.data(), static_cast<int>(text_.size()),
+                                 path.c_str(), nullptr,
+                                 XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
+    if (refusal.line > 0) {
+        doc_.reset();
+        throw InputError(located(path, refusal.line,
+                                 std::string("entity declarations are not allowed in a ") + what));
+    }
     if (!doc_) {
-        const xmlError* error = xmlGetLastError();
+        const xmlError* error = xmlCtxtGetLastError(parser.get());
         std::string message = error && error->message ? error->message : "not well-formed XML";
         while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
             message.pop_back();

@@ -8,6 +8,8 @@
 
 namespace propload {
 
+inline constexpr double max_tip_radius_m = 50.0; // README, "Limits"
+
 struct BladeGeometry {
     int blade_count = 0;
     double hub_radius_m = 0.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace propload {
 
@@ -30,6 +31,8 @@ CubicSpline::CubicSpline(std::span<const double> x, std::span<const double> y)
 
 CubicSpline::Sample CubicSpline::value_and_slope(double x) const {
     assert(!x_.empty());
+    // NaN compares false with every knot: without this the search below would run off the end.
+    if (std::isnan(x)) return {x, x};
     if (x_.size() == 1 || x <= x_.front()) return {y_.front(), 0.0};
     if (x >= x_.back()) return {y_.back(), 0.0};
     const auto upper = std::upper_bound(x_.begin(), x_.end(), x);

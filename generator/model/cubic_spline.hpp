@@ -1,7 +1,7 @@
 #pragma once
 // Natural cubic spline through (x_i, y_i), strictly increasing x (thesis sec. 3.3: geometry and
 // airfoil data are interpolated by splines). Outside [x_0, x_n] the end value is held (clamped),
-// so the interpolant stays bounded; the derivative is zero there.
+// so the interpolant stays bounded; the derivative is zero there. NaN gives NaN.
 #include <span>
 #include <vector>
 

@@ -2,6 +2,7 @@
 // The six load components on the propeller axis, in the order CFx CFy CFz CMx CMy CMz, as a
 // plain array of a real or complex scalar, with the few vector operations the integrators need.
 #include <array>
+#include <cmath>
 #include <complex>
 #include <cstddef>
 #include <vector>
@@ -14,6 +15,21 @@ inline constexpr std::array<const char*, load_component_count> load_component_na
 
 template <class Scalar>
 using LoadVector = std::array<Scalar, load_component_count>;
+
+// Whether every component is finite (real and imaginary parts of a complex one).
+inline bool is_finite(double v) {
+    return std::isfinite(v);
+}
+inline bool is_finite(const std::complex<double>& v) {
+    return std::isfinite(v.real()) && std::isfinite(v.imag());
+}
+template <class Scalar>
+bool all_finite(const LoadVector<Scalar>& v) {
+    for (const auto& c : v) {
+        if (!is_finite(c)) return false;
+    }
+    return true;
+}
 
 // Vector operations for the integrators, on fixed (std::array) and sized (std::vector) vectors
 // of real or complex components.

@@ -52,7 +52,10 @@ struct SteadyResult {
     bool integration_converged = true;
     double multiple_solutions_fraction =
         0.0; // of the disk area; only with count_multiple_solutions
-    bool converged() const { return counts.failed == 0 && integration_converged; }
+    // Never with a value that is not finite.
+    bool converged() const {
+        return counts.failed == 0 && integration_converged && all_finite(coefficients);
+    }
 };
 
 class Propeller {

@@ -36,7 +36,14 @@ struct UnsteadyResult {
     std::vector<LoadVector<std::complex<double>>> derivatives; // per frequency, per radian
     SolveCounts counts;
     bool integration_converged = true;
-    bool converged() const { return counts.failed == 0 && integration_converged; }
+    // Never with a value that is not finite.
+    bool converged() const {
+        if (counts.failed != 0 || !integration_converged) return false;
+        for (const auto& d : derivatives) {
+            if (!all_finite(d)) return false;
+        }
+        return true;
+    }
 };
 
 // All frequencies of one operating point share its steady section solutions and one set of

@@ -3,6 +3,9 @@
 
 #include "../io/input_error.hpp"
 #include "../io/xml_document.hpp"
+#include "../model/operating_point.hpp"
+#include "grid_axis.hpp"
+#include "table_limits.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -24,6 +27,9 @@ std::vector<double> read_axis(const XmlDocument& doc, const xmlNode* axis,
                                 std::to_string(v) + " after " + std::to_string(values.back()) +
                                 ")");
         }
+        if (values.size() == rt::max_axis_points)
+            doc.fail(piece, "axis '" + name + "': more than " +
+                                std::to_string(rt::max_axis_points) + " values");
         values.push_back(v);
     };
     for (const xmlNode* piece : doc.children(axis)) {
@@ -34,7 +40,8 @@ std::vector<double> read_axis(const XmlDocument& doc, const xmlNode* axis,
             if (!(step > 0.0) || stop < start)
                 doc.fail(piece, "axis '" + name + "': a Range needs step > 0 and stop >= start");
             const double count = std::floor((stop - start) / step + 1e-9);
-            if (count > 1e5) doc.fail(piece, "axis '" + name + "': range too long");
+            if (count >= static_cast<double>(rt::max_axis_points))
+                doc.fail(piece, "axis '" + name + "': range too long");
             for (long i = 0; i <= static_cast<long>(count); ++i)
                 append(piece, start + static_cast<double>(i) * step);
         } else if (kind == "Values") {
@@ -83,8 +90,8 @@ GridSpec read_grid_spec(const std::string& path) {
     if (const xmlNode* options = doc.optional_child(doc.root(), "Options")) {
         if (doc.has_attribute(options, "tolerance"))
             spec.tolerance = doc.number(options, "tolerance");
-        if (!(spec.tolerance > 0.0 && spec.tolerance < 0.1))
-            doc.fail(options, "tolerance must lie in (0, 0.1)");
+        if (!(spec.tolerance >= min_tolerance && spec.tolerance < max_tolerance))
+            doc.fail(options, "tolerance must lie in [1e-7, 0.1)");
         spec.phase_lag = read_bool(doc, options, "phaseLag", false);
         const std::string tables = doc.attribute(options, "tables", "steady");
         std::istringstream words(tables);
@@ -128,9 +135,13 @@ GridSpec read_grid_spec(const std::string& path) {
     if (spec.unsteady) require(spec.freq, "freq", " (the unsteady tables need it)");
     for (const double J : spec.advance_ratio) {
         if (J < 0.0) doc.fail(doc.root(), "axis 'J': advance ratios must not be negative");
+        if (J > max_advance_ratio)
+            doc.fail(doc.root(), "axis 'J': advance ratios must not exceed 20");
     }
     for (const double f : spec.freq) {
         if (f < 0.0) doc.fail(doc.root(), "axis 'freq': frequencies must not be negative");
+        if (f > max_frequency_ratio)
+            doc.fail(doc.root(), "axis 'freq': frequencies (f/n) must not exceed 100");
     }
     for (auto* angles : {&spec.pitch_rad, &spec.alpha_rad, &spec.beta_rad}) {
         for (auto& a : *angles)
@@ -143,6 +154,32 @@ GridSpec read_grid_spec(const std::string& path) {
     for (const double b : spec.beta_rad) {
         if (std::abs(b) > 0.5 * std::numbers::pi + 1e-12)
             doc.fail(doc.root(), "axis 'beta_deg' must lie in [-90, 90]");
+    }
+    const std::pair<const char*, const std::vector<double>*> named_axes[5] = {
+        {"J", &spec.advance_ratio},
+        {"pitch_deg", &spec.pitch_rad},
+        {"alpha_deg", &spec.alpha_rad},
+        {"beta_deg", &spec.beta_rad},
+        {"freq", &spec.freq}};
+    for (const auto& [name, values] : named_axes) {
+        if (values->empty()) continue;
+        if (const auto problem = rt::axis_problem(*values); !problem.empty())
+            doc.fail(doc.root(), std::string("axis '") + name + "': " + problem);
+    }
+    // Multiplied one axis at a time (each below max_axis_points), so no product can wrap.
+    for (const auto* last :
+         {spec.steady ? &spec.beta_rad : nullptr, spec.unsteady ? &spec.freq : nullptr}) {
+        if (!last) continue;
+        std::size_t points = 1;
+        const std::vector<double>* axes_of_table[4] = {&spec.advance_ratio, &spec.pitch_rad,
+                                                       &spec.alpha_rad, last};
+        for (const std::vector<double>* axis : axes_of_table) {
+            points *= axis->size();
+            if (points > rt::max_table_points)
+                doc.fail(doc.root(), "the grid has more than " +
+                                         std::to_string(rt::max_table_points) +
+                                         " points in one table");
+        }
     }
     return spec;
 }

@@ -1,24 +1,52 @@
 #include "table_file.hpp"
 
 #include "rt_binary.hpp"
+#include "table_limits.hpp"
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <vector>
 
 namespace propload::rt {
 
+namespace {
+
+// HDF5 looks for its signature at 0, 512, 1024, 2048, ... (after a user block).
+bool has_hdf5_signature(std::ifstream& in, std::uintmax_t size) {
+    constexpr unsigned char signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+    for (std::uintmax_t offset = 0; offset + 8 <= size; offset = offset ? 2 * offset : 512) {
+        unsigned char head[8];
+        in.seekg(static_cast<std::streamoff>(offset));
+        if (!in.read(reinterpret_cast<char*>(head), sizeof head)) return false;
+        if (std::memcmp(head, signature, sizeof signature) == 0) return true;
+    }
+    return false;
+}
+
+} // namespace
+
 std::string load_table_file(const std::string& path, TableSet& set) {
+    // A regular file of bounded size: not /dev/zero, a FIFO or a directory.
+    std::error_code error;
+    const auto status = std::filesystem::status(path, error);
+    if (error || !std::filesystem::exists(status)) return path + ": cannot open";
+    if (!std::filesystem::is_regular_file(status)) return path + ": not a regular file";
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (error) return path + ": cannot open";
+    if (size > max_table_file_bytes)
+        return path + ": larger than " + std::to_string(max_table_file_bytes >> 30) + " GiB";
     std::ifstream in(path, std::ios::binary);
     if (!in) return path + ": cannot open";
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
-                                     std::istreambuf_iterator<char>());
-    constexpr unsigned char hdf5_signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
-    if (bytes.size() >= 8 && std::memcmp(bytes.data(), hdf5_signature, 8) == 0) {
+    if (has_hdf5_signature(in, size)) {
         const auto problem = load_hdf5_table(path, set);
         return problem.empty() ? problem : path + ": " + problem;
     }
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+    in.clear();
+    in.seekg(0);
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
+        return path + ": cannot read";
     if (!looks_like_rt_binary(bytes.data(), bytes.size())) {
         return path + ": neither a propload HDF5 table nor an rt-binary table";
     }

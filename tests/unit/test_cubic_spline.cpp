@@ -50,3 +50,13 @@ BOOST_AUTO_TEST_CASE(holds_end_values_outside) {
     BOOST_TEST(s(7.0) == 2.0);
     BOOST_TEST(s.value_and_slope(7.0).slope == 0.0);
 }
+
+BOOST_AUTO_TEST_CASE(nan_gives_nan_without_reading_past_the_knots) {
+    // A NaN angle (eval --J 1e154) compared false with every knot and read past the end.
+    const std::vector<double> x{-3.0, 0.0, 0.2, 3.0};
+    const std::vector<double> y{1.0, 0.0, 0.5, -1.0};
+    const CubicSpline s(x, y);
+    const auto sample = s.value_and_slope(std::nan(""));
+    BOOST_TEST(std::isnan(sample.value));
+    BOOST_TEST(std::isnan(sample.slope));
+}
