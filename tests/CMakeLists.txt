@@ -61,11 +61,11 @@ propload_cli(unsteady_nan_freq 2 "--freq: 'nan' is not a finite number" unsteady
 propload_cli(unsteady_bad_wrt 2 "--wrt must be 'alpha' or 'beta', not 'gamma'" unsteady --case ${navy} --J 0.8 --beta75-deg 25 --freq 1 --wrt gamma)
 
 # Table generation on real files (h5diff, h5py from Debian's hdf5-tools and python3-h5py).
-foreach(t threads resume damage h5py)
+foreach(t threads resume damage h5py file_size_limit replace_killed)
   add_test(NAME table_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/table/table_tests.sh $<TARGET_FILE:propload>
                                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/table_${t} ${t})
 endforeach()
-set_tests_properties(table_resume PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(table_resume table_replace_killed PROPERTIES RUN_SERIAL TRUE)
 # The MPI test needs a propload built with -DPROPLOAD_MPI=ON (scripts/run_tests.sh builds one).
 set(PROPLOAD_MPI_EXECUTABLE "" CACHE FILEPATH "propload built with PROPLOAD_MPI=ON, for the 2-rank test")
 if(PROPLOAD_MPI_EXECUTABLE)

@@ -2,6 +2,7 @@
 #include "../io/input_error.hpp"
 #include "commands.hpp"
 
+#include <csignal>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -27,6 +28,9 @@ void print_usage() {
 } // namespace
 
 int main(int argc, char** argv) {
+    // Past a file size limit (ulimit -f) a write then fails with EFBIG, which the writers report,
+    // instead of the process being killed without a message.
+    std::signal(SIGXFSZ, SIG_IGN);
     if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
         print_usage();
         return argc < 2 ? propload::exit_bad_input : propload::exit_ok;

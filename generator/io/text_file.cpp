@@ -33,9 +33,11 @@ void write_text_file_atomically(const std::string& path, const std::string& cont
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         out << contents;
         out.flush();
-        if (!out)
-            throw InputError(
-                located(path, 0, "cannot write: " + std::string(std::strerror(errno))));
+        if (!out) {
+            const std::string reason = std::strerror(errno);
+            std::remove(temporary.c_str()); // no stale .partial file
+            throw InputError(located(path, 0, "cannot write: " + reason));
+        }
     }
     if (std::rename(temporary.c_str(), path.c_str()) != 0) {
         std::remove(temporary.c_str());

@@ -1,17 +1,22 @@
 #include "table_generator.hpp"
 
+#include "../io/input_error.hpp"
+#include "../model/angle.hpp"
 #include "../model/unsteady.hpp"
 #include "lookup_table.hpp"
+#include "parallel_for.hpp"
 #include "table_format_v1.hpp"
 #ifdef PROPLOAD_WITH_MPI
 #include "mpi_context.hpp"
 #endif
 
 #include <algorithm>
-#include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <mutex>
 #include <thread>
 
@@ -43,6 +48,16 @@ SteadyOptions steady_options_of(const GridSpec& grid) {
     return o;
 }
 
+// A value that is not finite is never stored: the run stops with the point named.
+void require_finite(bool finite, const OperatingPoint& op) {
+    if (finite) return;
+    char point[160];
+    std::snprintf(point, sizeof point, "J %g, pitch %g deg, alpha %g deg, beta %g deg",
+                  op.advance_ratio, op.pitch_rad / deg, op.alpha_rad / deg, op.beta_rad / deg);
+    throw InputError(std::string("the model gives a value that is not finite at ") + point +
+                     ": the grid reaches beyond the range of the model");
+}
+
 // Computes one row into contents (disjoint slices per row, so threads need no lock here).
 void compute_row(const Propeller& propeller, const GridSpec& grid, std::size_t row,
                  TableContents& c, bool steady, bool unsteady, GenerateReport& counts,
@@ -58,6 +73,7 @@ void compute_row(const Propeller& propeller, const GridSpec& grid, std::size_t r
             const OperatingPoint op{grid.advance_ratio[i.J], grid.pitch_rad[i.pitch],
                                     grid.alpha_rad[i.alpha], grid.beta_rad[b]};
             const auto r = propeller.steady(op, options);
+            require_finite(all_finite(r.coefficients), op);
             std::copy(r.coefficients.begin(), r.coefficients.end(),
                       c.steady.begin() + static_cast<long>((row * nb + b) * 6));
             c.steady_status[row * nb + b] = r.converged() ? rt::converged : rt::flagged;
@@ -72,6 +88,8 @@ void compute_row(const Propeller& propeller, const GridSpec& grid, std::size_t r
                                 grid.alpha_rad[i.alpha], 0.0};
         const auto a = unsteady_derivatives(propeller, op, InflowAngle::alpha, grid.freq, options);
         const auto b = unsteady_derivatives(propeller, op, InflowAngle::beta, grid.freq, options);
+        for (std::size_t f = 0; f < nf; ++f)
+            require_finite(all_finite(a.derivatives[f]) && all_finite(b.derivatives[f]), op);
         for (std::size_t f = 0; f < nf; ++f) {
             std::copy(a.derivatives[f].begin(), a.derivatives[f].end(),
                       c.d_alpha.begin() + static_cast<long>((row * nf + f) * 6));
@@ -156,18 +174,10 @@ ErrorEstimate estimate_error(const rt::LookupTable& table, int samples, std::siz
         centres.push_back(x);
     }
     std::vector<std::array<double, 12>> exact(centres.size()), interpolated(centres.size());
-    std::atomic<std::size_t> next{0};
-    std::vector<std::thread> pool;
-    for (int t = 0; t < std::max(threads, 1); ++t) {
-        pool.emplace_back([&] {
-            for (std::size_t s; (s = next++) < centres.size();) {
-                exact[s] = direct(centres[s]);
-                table.evaluate(centres[s].data(), interpolated[s].data(), false, nullptr);
-            }
-        });
-    }
-    for (auto& t : pool)
-        t.join();
+    parallel_for(centres.size(), threads, [&](std::size_t s) {
+        exact[s] = direct(centres[s]);
+        table.evaluate(centres[s].data(), interpolated[s].data(), false, nullptr);
+    });
     // Range of each component over the table, for relative errors (complex: magnitude).
     const std::size_t per = value_count / 6;
     double low[6], high[6];
@@ -222,6 +232,39 @@ std::vector<double> interleaved(const std::vector<Complex>& v) {
     return out;
 }
 
+// Over an existing file the table is written beside it and renamed into place once complete, so
+// that a failed or killed run never damages the table at the output path; a new file is written
+// in place, so that an interrupted run can be resumed there. A failed replacement leaves nothing.
+class OutputFile {
+  public:
+    OutputFile(const std::string& output, bool resume, bool renames)
+        : output_(output), replacing_(!resume && std::filesystem::exists(output)),
+          renames_(renames) {}
+    const std::string& path() const { return replacing_ ? partial_ : output_; }
+    // The message of a failed write: what failed, and what became of the files.
+    InputError failure(const std::string& what, const char* how_to_resume) const {
+        return InputError(path() + ": " + what +
+                          (replacing_
+                               ? "; " + output_ + " is left as it was (" + partial_ + " is removed)"
+                               : std::string("; ") + how_to_resume));
+    }
+    void commit() {
+        if (replacing_ && renames_ && std::rename(partial_.c_str(), output_.c_str()) != 0)
+            throw InputError(output_ + ": cannot replace it with the new table " + partial_ + ": " +
+                             std::strerror(errno));
+        committed_ = true;
+    }
+    ~OutputFile() {
+        if (replacing_ && renames_ && !committed_) std::remove(partial_.c_str());
+    }
+    OutputFile(const OutputFile&) = delete;
+    OutputFile& operator=(const OutputFile&) = delete;
+
+  private:
+    std::string output_, partial_ = output_ + ".partial";
+    bool replacing_, renames_, committed_ = false;
+};
+
 } // namespace
 
 GenerateReport generate_table(const Propeller& propeller, const GridSpec& grid,
@@ -229,6 +272,13 @@ GenerateReport generate_table(const Propeller& propeller, const GridSpec& grid,
                               const GenerateSettings& settings,
                               const TableWriter::Parallel* parallel) {
     const auto start = Clock::now();
+    // With MPI every rank writes the file, and rank 0 alone renames it.
+#ifdef PROPLOAD_WITH_MPI
+    const bool renames = !parallel || parallel->rank == 0;
+#else
+    const bool renames = true;
+#endif
+    OutputFile file(output, settings.resume, renames);
     GenerateReport report;
     const std::size_t rows = row_count(grid);
     const std::size_t nb = grid.steady ? grid.beta_rad.size() : 0,
@@ -241,9 +291,22 @@ GenerateReport generate_table(const Propeller& propeller, const GridSpec& grid,
     c.d_beta.assign(rows * nf * 6, Complex{});
     c.unsteady_status.assign(rows * nf, rt::not_computed);
 
-    TableWriter writer = settings.resume
-                             ? TableWriter::resume(output, grid, provenance, c, parallel)
-                             : TableWriter::create(output, grid, provenance, parallel);
+    TableWriter writer = [&] {
+        if (settings.resume) return TableWriter::resume(output, grid, provenance, c, parallel);
+        try {
+            return TableWriter::create(file.path(), grid, provenance, parallel);
+        } catch (const InputError& e) {
+            throw file.failure(e.what(), "nothing was computed, and no file is left");
+        }
+    }();
+    const auto write_row = [&](long row) {
+        try {
+            writer.write_row(row, c);
+        } catch (const InputError& e) {
+            throw file.failure(
+                e.what(), "the rows written before are kept: make room and rerun with --resume");
+        }
+    };
     std::vector<std::size_t> todo;
     for (std::size_t r = 0; r < rows; ++r) {
         if (!row_done(c.steady_status, r, nb) || !row_done(c.unsteady_status, r, nf))
@@ -269,7 +332,7 @@ GenerateReport generate_table(const Propeller& propeller, const GridSpec& grid,
                 row = static_cast<long>(todo[k]);
                 compute_row(propeller, grid, todo[k], c, nb > 0, nf > 0, report, counts_lock);
             }
-            writer.write_row(row, c);
+            write_row(row);
             if (rank == 0)
                 progress.update(static_cast<long>(std::min(todo.size(), (round + 1) * ranks)));
         }
@@ -277,67 +340,65 @@ GenerateReport generate_table(const Propeller& propeller, const GridSpec& grid,
     } else
 #endif
     {
-        std::atomic<std::size_t> next{0};
-        std::atomic<long> done{0};
-        std::vector<std::thread> pool;
-        for (int t = 0; t < threads; ++t) {
-            pool.emplace_back([&] {
-                for (std::size_t k; (k = next++) < todo.size();) {
-                    compute_row(propeller, grid, todo[k], c, nb > 0, nf > 0, report, counts_lock);
-                    std::lock_guard lock(write_lock);
-                    writer.write_row(static_cast<long>(todo[k]), c);
-                    progress.update(++done);
-                }
-            });
-        }
-        for (auto& t : pool)
-            t.join();
+        long done = 0; // under write_lock
+        parallel_for(todo.size(), threads, [&](std::size_t k) {
+            compute_row(propeller, grid, todo[k], c, nb > 0, nf > 0, report, counts_lock);
+            std::lock_guard lock(write_lock);
+            write_row(static_cast<long>(todo[k]));
+            progress.update(++done);
+        });
     }
 
-    // Interpolation-error estimate at cell centres.
-    const SteadyOptions options = steady_options_of(grid);
-    if (grid.steady) {
-        const auto table =
-            lookup_of({grid.advance_ratio, grid.pitch_rad, grid.alpha_rad, grid.beta_rad}, c.steady,
-                      6, c.steady_status);
-        report.steady_error = estimate_error(
-            table, settings.error_samples, 6,
-            [&](const std::array<double, 4>& x) {
-                const auto r = propeller.steady({x[0], x[1], x[2], x[3]}, options);
-                std::array<double, 12> out{};
-                std::copy(r.coefficients.begin(), r.coefficients.end(), out.begin());
-                return out;
-            },
-            threads);
-        writer.write_error_estimate(table_v1::steady_coefficients, report.steady_error);
-    }
-    if (grid.unsteady) {
-        for (const auto wrt : {InflowAngle::alpha, InflowAngle::beta}) {
-            const bool is_alpha = wrt == InflowAngle::alpha;
+    // Every row is written: what fails from here on leaves a file that --resume finishes.
+    try {
+        // Interpolation-error estimate at cell centres.
+        const SteadyOptions options = steady_options_of(grid);
+        if (grid.steady) {
             const auto table =
-                lookup_of({grid.advance_ratio, grid.pitch_rad, grid.alpha_rad, grid.freq},
-                          interleaved(is_alpha ? c.d_alpha : c.d_beta), 12, c.unsteady_status);
-            auto& estimate = is_alpha ? report.d_alpha_error : report.d_beta_error;
-            estimate = estimate_error(
-                table, settings.error_samples / 2, 12,
+                lookup_of({grid.advance_ratio, grid.pitch_rad, grid.alpha_rad, grid.beta_rad},
+                          c.steady, 6, c.steady_status);
+            report.steady_error = estimate_error(
+                table, settings.error_samples, 6,
                 [&](const std::array<double, 4>& x) {
-                    const double f[1] = {x[3]};
-                    const auto r =
-                        unsteady_derivatives(propeller, {x[0], x[1], x[2], 0.0}, wrt, f, options);
+                    const auto r = propeller.steady({x[0], x[1], x[2], x[3]}, options);
                     std::array<double, 12> out{};
-                    for (std::size_t j = 0; j < 6; ++j) {
-                        out[2 * j] = r.derivatives[0][j].real();
-                        out[2 * j + 1] = r.derivatives[0][j].imag();
-                    }
+                    std::copy(r.coefficients.begin(), r.coefficients.end(), out.begin());
                     return out;
                 },
                 threads);
-            writer.write_error_estimate(
-                is_alpha ? table_v1::unsteady_d_alpha : table_v1::unsteady_d_beta, estimate);
+            writer.write_error_estimate(table_v1::steady_coefficients, report.steady_error);
         }
+        if (grid.unsteady) {
+            for (const auto wrt : {InflowAngle::alpha, InflowAngle::beta}) {
+                const bool is_alpha = wrt == InflowAngle::alpha;
+                const auto table =
+                    lookup_of({grid.advance_ratio, grid.pitch_rad, grid.alpha_rad, grid.freq},
+                              interleaved(is_alpha ? c.d_alpha : c.d_beta), 12, c.unsteady_status);
+                auto& estimate = is_alpha ? report.d_alpha_error : report.d_beta_error;
+                estimate = estimate_error(
+                    table, settings.error_samples / 2, 12,
+                    [&](const std::array<double, 4>& x) {
+                        const double f[1] = {x[3]};
+                        const auto r = unsteady_derivatives(propeller, {x[0], x[1], x[2], 0.0}, wrt,
+                                                            f, options);
+                        std::array<double, 12> out{};
+                        for (std::size_t j = 0; j < 6; ++j) {
+                            out[2 * j] = r.derivatives[0][j].real();
+                            out[2 * j + 1] = r.derivatives[0][j].imag();
+                        }
+                        return out;
+                    },
+                    threads);
+                writer.write_error_estimate(
+                    is_alpha ? table_v1::unsteady_d_alpha : table_v1::unsteady_d_beta, estimate);
+            }
+        }
+        writer.mark_complete();
+        writer.close();
+    } catch (const InputError& e) {
+        throw file.failure(e.what(), "every row is written: rerun with --resume");
     }
-    writer.mark_complete();
-    writer.close();
+    file.commit();
     report.seconds = seconds_since(start);
     return report;
 }

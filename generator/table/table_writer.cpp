@@ -11,7 +11,14 @@
 #endif
 
 #include <array>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <limits>
+#include <utility>
+
+#include <unistd.h>
 
 namespace propload {
 
@@ -34,6 +41,7 @@ class Id {
         if (id_ >= 0 && close_) close_(id_);
     }
     hid_t get() const { return id_; }
+    hid_t release() { return std::exchange(id_, H5I_INVALID_HID); }
     explicit operator bool() const { return id_ >= 0; }
 
   private:
@@ -41,8 +49,16 @@ class Id {
     herr_t (*close_)(hid_t) = nullptr;
 };
 
+// The system's reason where it is one a user can act on (HDF5 keeps errno from the write).
+std::string system_reason() {
+    const int e = errno;
+    return e == EFBIG || e == ENOSPC || e == EDQUOT || e == EIO || e == EACCES || e == EROFS
+               ? std::string(": ") + std::strerror(e)
+               : std::string();
+}
+
 void check(herr_t status, const std::string& what) {
-    if (status < 0) throw InputError("HDF5: " + what + " failed");
+    if (status < 0) throw InputError("HDF5: " + what + " failed" + system_reason());
 }
 
 Id complex_type() {
@@ -72,6 +88,9 @@ void write_number_attribute(hid_t object, const char* name, hid_t type, const T*
     Id attribute(H5Acreate2(object, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
     check(H5Awrite(attribute.get(), type, values), std::string("writing attribute ") + name);
 }
+
+constexpr double not_a_number[2] = {std::numeric_limits<double>::quiet_NaN(),
+                                    std::numeric_limits<double>::quiet_NaN()}; // real, or r and i
 
 struct Shape {
     hsize_t n[4]; // J, pitch, alpha, beta|freq
@@ -122,7 +141,10 @@ std::size_t row_count(const GridSpec& grid) {
 
 TableWriter::TableWriter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 TableWriter::TableWriter(TableWriter&&) noexcept = default;
-TableWriter::~TableWriter() = default;
+TableWriter::~TableWriter() {
+    const rt::QuietHdf5Errors quiet; // a failed run closes its file without HDF5's error stack
+    impl_.reset();
+}
 
 namespace {
 
@@ -159,16 +181,23 @@ void create_axis(hid_t file, int index, const std::vector<double>& values) {
     write_string_attribute(d.get(), "long_name", v1::axis_long_names[index]);
 }
 
+// fill (of memory type fill_type) is what a chunk never written reads as: NaN for the values, so
+// that a chunk lost from the index is refused by the readers, not read as zeros.
 void create_dataset(hid_t file, const char* name, hid_t type, int rank, const hsize_t* dims,
-                    const int axes[4]) {
+                    const int axes[4], hid_t fill_type = H5I_INVALID_HID,
+                    const void* fill = nullptr) {
     Id space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
     Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
     hsize_t chunk[5] = {1, 1, 1, dims[3], 6};
     check(H5Pset_chunk(dcpl.get(), rank, chunk), "chunking");
     check(H5Pset_fletcher32(dcpl.get()), "Fletcher32 filter");
+    // Every chunk is allocated now: the file has its full size from the start, so a full disk
+    // or a file size limit stops the run here, before any work, and never half-way through.
+    check(H5Pset_alloc_time(dcpl.get(), H5D_ALLOC_TIME_EARLY), "early allocation");
     H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_ALLOC);
+    if (fill) check(H5Pset_fill_value(dcpl.get(), fill_type, fill), "fill value");
     Id d(H5Dcreate2(file, name, type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose);
-    if (!d) throw InputError(std::string("HDF5: creating ") + name + " failed");
+    if (!d) throw InputError(std::string("HDF5: creating ") + name + " failed" + system_reason());
     for (int dim = 0; dim < 4; ++dim) {
         const std::string axis = std::string(v1::axes_group) + "/" + v1::axis_names[axes[dim]];
         Id scale(H5Dopen2(file, axis.c_str(), H5P_DEFAULT), H5Dclose);
@@ -180,8 +209,30 @@ void create_dataset(hid_t file, const char* name, hid_t type, int rank, const hs
 
 } // namespace
 
+namespace {
+// A file whose writes failed (full disk, ulimit -f) cannot be closed, and HDF5's exit handler
+// then crashes closing it again: the writer closes every file it opens itself, so the handler is
+// not registered. Effective only before HDF5's first call, as in propload generate.
+void without_hdf5_exit_handler() {
+    static const bool once = (H5dont_atexit(), true);
+    (void)once;
+}
+} // namespace
+
 TableWriter TableWriter::create(const std::string& path, const GridSpec& grid,
                                 const TableProvenance& p, const Parallel* parallel) {
+    without_hdf5_exit_handler();
+    const rt::QuietHdf5Errors quiet;
+    try {
+        return create_unchecked(path, grid, p, parallel);
+    } catch (const InputError& e) {
+        std::remove(path.c_str()); // nothing computed yet: no half-made file is left behind
+        throw InputError(std::string("cannot create the table: ") + e.what());
+    }
+}
+
+TableWriter TableWriter::create_unchecked(const std::string& path, const GridSpec& grid,
+                                          const TableProvenance& p, const Parallel* parallel) {
     auto impl = std::make_unique<Impl>();
     set_collective(impl->dxpl.get(), parallel);
     Id fapl(file_access(parallel), H5Pclose);
@@ -221,7 +272,8 @@ TableWriter TableWriter::create(const std::string& path, const GridSpec& grid,
         Id group(H5Gcreate2(f, v1::steady_group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
         const hsize_t dims[5] = {nJ, np, na, grid.beta_rad.size(), 6};
         const int axes_used[4] = {0, 1, 2, 3};
-        create_dataset(f, v1::steady_coefficients, H5T_IEEE_F64LE, 5, dims, axes_used);
+        create_dataset(f, v1::steady_coefficients, H5T_IEEE_F64LE, 5, dims, axes_used,
+                       H5T_NATIVE_DOUBLE, not_a_number);
         create_dataset(f, v1::steady_status, H5T_STD_U8LE, 4, dims, axes_used);
     }
     if (grid.unsteady) {
@@ -232,8 +284,10 @@ TableWriter TableWriter::create(const std::string& path, const GridSpec& grid,
         const hsize_t dims[5] = {nJ, np, na, grid.freq.size(), 6};
         const int axes_used[4] = {0, 1, 2, 4};
         const Id type = complex_type();
-        create_dataset(f, v1::unsteady_d_alpha, type.get(), 5, dims, axes_used);
-        create_dataset(f, v1::unsteady_d_beta, type.get(), 5, dims, axes_used);
+        create_dataset(f, v1::unsteady_d_alpha, type.get(), 5, dims, axes_used, type.get(),
+                       not_a_number);
+        create_dataset(f, v1::unsteady_d_beta, type.get(), 5, dims, axes_used, type.get(),
+                       not_a_number);
         create_dataset(f, v1::unsteady_status, H5T_STD_U8LE, 4, dims, axes_used);
     }
     check(H5Fflush(f, H5F_SCOPE_GLOBAL), "flushing");
@@ -243,6 +297,7 @@ TableWriter TableWriter::create(const std::string& path, const GridSpec& grid,
 TableWriter TableWriter::resume(const std::string& path, const GridSpec& grid,
                                 const TableProvenance& p, TableContents& contents,
                                 const Parallel* parallel) {
+    without_hdf5_exit_handler();
     if (!std::filesystem::exists(path))
         throw InputError(path + ": --resume needs an existing table file");
     auto impl = std::make_unique<Impl>();
@@ -253,6 +308,8 @@ TableWriter TableWriter::resume(const std::string& path, const GridSpec& grid,
         impl->file = Id(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()), H5Fclose);
     }
     if (!impl->file) {
+        if (access(path.c_str(), R_OK | W_OK) != 0) // not the interruption's fault
+            throw InputError(path + ": cannot reopen the table to resume: " + std::strerror(errno));
         throw InputError(
             path +
             ": cannot reopen the table to resume (damaged by the interruption?); start again "
@@ -296,6 +353,7 @@ TableWriter TableWriter::resume(const std::string& path, const GridSpec& grid,
 }
 
 void TableWriter::write_row(long row, const TableContents& c) {
+    const rt::QuietHdf5Errors quiet; // errors are reported by the exception
     const Impl& m = *impl_;
     const auto offset = [row](const Shape& s, std::size_t per_point) {
         return row < 0 ? std::size_t{0} : static_cast<std::size_t>(row) * s.n[3] * per_point;
@@ -319,6 +377,7 @@ void TableWriter::write_row(long row, const TableContents& c) {
 }
 
 void TableWriter::write_error_estimate(const char* dataset, const ErrorEstimate& e) {
+    const rt::QuietHdf5Errors quiet;
     Id d = impl_->open(dataset);
     write_number_attribute(d.get(), "interpolation_error_samples", H5T_NATIVE_INT, &e.samples, 1);
     write_number_attribute(d.get(), "interpolation_error_max", H5T_NATIVE_DOUBLE, e.max, 6);
@@ -330,13 +389,17 @@ void TableWriter::write_error_estimate(const char* dataset, const ErrorEstimate&
 }
 
 void TableWriter::mark_complete() {
+    const rt::QuietHdf5Errors quiet;
     const int complete = 1;
     write_number_attribute(impl_->file.get(), v1::attr_complete, H5T_NATIVE_INT, &complete, 1);
     check(H5Fflush(impl_->file.get(), H5F_SCOPE_GLOBAL), "flushing");
 }
 
 void TableWriter::close() {
+    const rt::QuietHdf5Errors quiet;
+    const hid_t file = impl_->file.release();
     impl_.reset();
+    if (file >= 0) check(H5Fclose(file), "closing the file");
 }
 
 } // namespace propload

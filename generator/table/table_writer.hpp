@@ -42,8 +42,10 @@ class TableWriter {
   public:
     struct Parallel; // MPI communicator, in MPI builds
 
-    // create: a new file (replacing any). resume: an existing file of the same case, grid and
-    // options (checked by SHA-256), whose contents are read back. Throws InputError.
+    // create: a new file (replacing any; removed again when it cannot be made whole, and the
+    // InputError does not name it: the caller does). resume: an
+    // existing file of the same case, grid and options (checked by SHA-256), whose contents are
+    // read back. Throws InputError.
     static TableWriter create(const std::string& path, const GridSpec& grid,
                               const TableProvenance& provenance,
                               const Parallel* parallel = nullptr);
@@ -58,11 +60,14 @@ class TableWriter {
     void write_row(long row, const TableContents& contents);
     void write_error_estimate(const char* dataset, const ErrorEstimate& estimate);
     void mark_complete();
-    void close();
+    void close(); // throws InputError when the last writes fail
 
   private:
     struct Impl;
     explicit TableWriter(std::unique_ptr<Impl> impl);
+    static TableWriter create_unchecked(const std::string& path, const GridSpec& grid,
+                                        const TableProvenance& provenance,
+                                        const Parallel* parallel);
     std::unique_ptr<Impl> impl_;
 };
 

@@ -74,6 +74,48 @@ PY
   [[ $rc -eq 2 ]] || { cat out.txt; fail "foreign: exit $rc, expected 2"; }
   grep -q "not a propload table" out.txt || { cat out.txt; fail "foreign: no message"; }
   ;;
+file_size_limit)
+  # A file size limit (ulimit -f, as a full disk): exit 2 with the reason and the file named, no
+  # crash, no half-made file; over a complete table, that table is left as it was.
+  set +e
+  (ulimit -f 64; "$propload" generate --case "$thesis" --grid "$long" -o limited.h5 --quiet) >out.txt 2>&1; rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || { cat out.txt; fail "file size limit: exit $rc, expected 2"; }
+  grep -q "limited.h5: cannot create the table: .*File too large" out.txt || { cat out.txt; fail "file size limit: no clear message"; }
+  [[ ! -e limited.h5 ]] || fail "file size limit: a half-made file is left"
+  "$propload" generate --case "$thesis" --grid "$long" -o complete.h5 --quiet
+  cp complete.h5 before.h5
+  set +e
+  (ulimit -f 16; "$propload" generate --case "$thesis" --grid "$small" -o complete.h5 --quiet) >out.txt 2>&1; rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || { cat out.txt; fail "file size limit over a table: exit $rc, expected 2"; }
+  grep -q "complete.h5 is left as it was" out.txt || { cat out.txt; fail "no word on the table at the output path"; }
+  cmp complete.h5 before.h5 || fail "the complete table was changed by a failed regeneration"
+  [[ ! -e complete.h5.partial ]] || fail "a .partial file is left"
+  "$propload" inspect complete.h5 --check >/dev/null || fail "the complete table no longer passes --check"
+  # A failed export leaves no stale .partial file.
+  set +e
+  (ulimit -f 1; "$propload" export complete.h5 complete.bin) >out.txt 2>&1; rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || { cat out.txt; fail "export past the file size limit: exit $rc, expected 2"; }
+  grep -q "complete.bin: cannot write" out.txt || { cat out.txt; fail "export: no message"; }
+  [[ ! -e complete.bin.partial && ! -e complete.bin ]] || fail "export: a stale file is left"
+  # A successful regeneration replaces it.
+  "$propload" generate --case "$thesis" --grid "$small" -o complete.h5 --quiet
+  "$propload" inspect complete.h5 --json | grep -q '"axis_J_size": 3' || fail "the regenerated table did not replace the old one"
+  ;;
+replace_killed)
+  # SIGKILL while regenerating over a complete table: the table at the output path is unharmed.
+  "$propload" generate --case "$thesis" --grid "$small" -o table.h5 --quiet
+  cp table.h5 before.h5
+  "$propload" generate --case "$thesis" --grid "$long" -o table.h5 --threads 2 --quiet &
+  pid=$!
+  sleep 1.0
+  kill -9 "$pid" 2>/dev/null || fail "the run ended before it could be killed: make the grid longer"
+  wait "$pid" 2>/dev/null || true
+  cmp table.h5 before.h5 || fail "a killed regeneration changed the complete table"
+  "$propload" inspect table.h5 --check >/dev/null || fail "the table no longer passes --check"
+  ;;
 mpi)
   # mpirun -np 2 (the MPI build, given as PROPLOAD_MPI_EXECUTABLE) gives the threaded run's datasets.
   mpi_propload=${PROPLOAD_MPI_EXECUTABLE:?}
