@@ -31,7 +31,6 @@ add_library(propload_io STATIC
 target_link_libraries(propload_io PUBLIC propload_model LibXml2::LibXml2 PRIVATE propload_warnings)
 
 add_library(propload_table STATIC
-  table/sha256.cpp
   table/grid_spec.cpp
   table/table_writer.cpp
   table/table_generator.cpp

@@ -6,7 +6,8 @@
 find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(propload_rt_core OBJECT src/grid_axis.cpp src/lookup_table.cpp src/table_set.cpp src/rt_binary.cpp
-                                    src/table_file.cpp src/c_api.cpp)
+                                    src/table_file.cpp src/sha256.cpp src/file_digest.cpp
+                                    src/c_api.cpp)
 set_target_properties(propload_rt_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(propload_rt_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                    $<INSTALL_INTERFACE:include>)

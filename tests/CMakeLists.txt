@@ -110,6 +110,11 @@ foreach(t entity_expansion dev_zero grid_row_count_wrap grid_too_many_points gri
                                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hostile_${t} ${t})
 endforeach()
 
+# Single-bit flips anywhere in a good table are refused (the digest in the user block).
+add_test(NAME hostile_table_bit_flips COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hostile/bit_flips.py
+         $<TARGET_FILE:propload> ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5 ${CMAKE_CURRENT_BINARY_DIR}/bit_flips)
+set_tests_properties(hostile_table_bit_flips PROPERTIES FIXTURES_REQUIRED runtime_table)
+
 # Hostile copies of a good table (tests/hostile/damage_table.py): refused with exit 2 and a message.
 macro(propload_hostile_table defect regex)
   add_test(NAME hostile_table_${defect} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_tables.sh

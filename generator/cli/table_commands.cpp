@@ -2,7 +2,6 @@
 #include "../io/input_error.hpp"
 #include "../io/text_file.hpp"
 #include "../table/grid_spec.hpp"
-#include "../table/sha256.hpp"
 #include "../table/table_generator.hpp"
 #include "../table/table_inspector.hpp"
 #include "commands.hpp"
@@ -11,6 +10,7 @@
 #include "propload/runtime.h"
 #include "provenance.hpp"
 #include "rt_binary.hpp"
+#include "sha256.hpp"
 #include "table_file.hpp"
 #ifdef PROPLOAD_WITH_MPI
 #include "../table/mpi_context.hpp"
@@ -78,10 +78,10 @@ int run_generate(int argc, char** argv) {
     p.case_name = case_file.propeller.name();
     p.case_path = case_path;
     p.case_xml = case_file.xml;
-    p.case_sha256 = sha256_hex(case_file.xml);
+    p.case_sha256 = rt::sha256_hex(case_file.xml);
     p.grid_path = grid_path;
     p.grid_xml = grid.xml;
-    p.grid_sha256 = sha256_hex(grid.xml);
+    p.grid_sha256 = rt::sha256_hex(grid.xml);
     p.options_json = options_json(grid);
     p.blade_angle_075_at_zero_pitch_rad = -case_file.propeller.pitch_for_beta75(0.0);
 

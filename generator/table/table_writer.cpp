@@ -1,6 +1,7 @@
 #include "table_writer.hpp"
 
 #include "../io/input_error.hpp"
+#include "file_digest.hpp"
 #include "hdf5_attributes.hpp"
 #include "table_format_v1.hpp"
 
@@ -100,6 +101,8 @@ struct Shape {
 
 struct TableWriter::Impl {
     Id file;
+    std::string path;
+    bool stores_digest = false; // the file has the digest block, and this process writes it
     Shape steady{}, unsteady{};
     bool has_steady = false, has_unsteady = false;
     Id dxpl{H5Pcreate(H5P_DATASET_XFER), H5Pclose};
@@ -165,6 +168,22 @@ void set_collective(hid_t dxpl, const TableWriter::Parallel* parallel) {
     (void)dxpl;
     (void)parallel;
 #endif
+}
+
+// With MPI, rank 0 writes the digest once every rank has closed the file.
+bool writes_digest(const TableWriter::Parallel* parallel) {
+#ifdef PROPLOAD_WITH_MPI
+    return !parallel || parallel->rank == 0;
+#else
+    (void)parallel;
+    return true;
+#endif
+}
+
+bool has_digest_block(hid_t file) {
+    Id fcpl(H5Fget_create_plist(file), H5Pclose);
+    hsize_t size = 0;
+    return fcpl && H5Pget_userblock(fcpl.get(), &size) >= 0 && size >= rt::digest_block_bytes;
 }
 
 void create_axis(hid_t file, int index, const std::vector<double>& values) {
@@ -236,7 +255,11 @@ TableWriter TableWriter::create_unchecked(const std::string& path, const GridSpe
     auto impl = std::make_unique<Impl>();
     set_collective(impl->dxpl.get(), parallel);
     Id fapl(file_access(parallel), H5Pclose);
-    impl->file = Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+    Id fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    check(H5Pset_userblock(fcpl.get(), rt::digest_block_bytes), "reserving the digest block");
+    impl->file = Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
+    impl->path = path;
+    impl->stores_digest = writes_digest(parallel);
     if (!impl->file) throw InputError(path + ": cannot create the HDF5 file");
     const hid_t f = impl->file.get();
 
@@ -244,6 +267,7 @@ TableWriter TableWriter::create_unchecked(const std::string& path, const GridSpe
     const int version = v1::schema_version, incomplete = 0;
     write_number_attribute(f, v1::attr_schema_version, H5T_NATIVE_INT, &version, 1);
     write_number_attribute(f, v1::attr_complete, H5T_NATIVE_INT, &incomplete, 1);
+    write_string_attribute(f, v1::attr_file_digest, v1::file_digest_kind);
     write_string_attribute(f, "program_version", p.program_version);
     write_string_attribute(f, "creation_time", p.creation_time);
     write_string_attribute(f, "case_name", p.case_name);
@@ -318,6 +342,8 @@ TableWriter TableWriter::resume(const std::string& path, const GridSpec& grid,
     const hid_t f = impl->file.get();
     if (rt::read_string_attribute(f, v1::attr_schema) != v1::schema_name)
         throw InputError(path + ": not a propload table");
+    impl->path = path;
+    impl->stores_digest = writes_digest(parallel) && has_digest_block(f); // not propload 0.1's
     if (rt::read_string_attribute(f, "case_sha256") != p.case_sha256) {
         throw InputError(path + ": made from another case file (SHA-256 differs); cannot resume");
     }
@@ -398,8 +424,14 @@ void TableWriter::mark_complete() {
 void TableWriter::close() {
     const rt::QuietHdf5Errors quiet;
     const hid_t file = impl_->file.release();
+    const std::string path = impl_->path;
+    const bool stores_digest = impl_->stores_digest;
     impl_.reset();
     if (file >= 0) check(H5Fclose(file), "closing the file");
+    if (stores_digest) {
+        if (const auto problem = rt::store_file_digest(path); !problem.empty())
+            throw InputError("digest: " + problem);
+    }
 }
 
 } // namespace propload

@@ -176,7 +176,7 @@ bool table_expected(hid_t file, const char* group, const std::optional<std::stri
 
 } // namespace
 
-std::string load_hdf5_table(const std::string& path, TableSet& set) {
+std::string load_hdf5_table(const std::string& path, TableSet& set, bool digest_verified) {
     QuietHdf5Errors quiet;
     Handle file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
     if (file.id < 0) return "cannot open as HDF5 (truncated or damaged file)";
@@ -192,6 +192,10 @@ std::string load_hdf5_table(const std::string& path, TableSet& set) {
     if (read_integer_attribute(file.id, v1::attr_complete) != 1) {
         return "incomplete table (root attribute 'complete' is not 1): finish it with propload "
                "generate --resume";
+    }
+    if (read_string_attribute(file.id, v1::attr_file_digest) && !digest_verified) {
+        return "the digest the file should carry in its user block is missing (damaged, or "
+               "interrupted after its last write): finish it with propload generate --resume";
     }
     const auto options = read_string_attribute(file.id, v1::attr_options);
     TableSet result;

@@ -3,7 +3,7 @@
 
 namespace propload::rt {
 
-std::string load_hdf5_table(const std::string&, TableSet&) {
+std::string load_hdf5_table(const std::string&, TableSet&, bool) {
     return "this runtime is built without HDF5: convert the table with "
            "`propload export --format rt-binary IN.h5 OUT.bin`, or link propload_rt";
 }

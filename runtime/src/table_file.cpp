@@ -1,5 +1,6 @@
 #include "table_file.hpp"
 
+#include "file_digest.hpp"
 #include "rt_binary.hpp"
 #include "table_limits.hpp"
 
@@ -39,7 +40,12 @@ std::string load_table_file(const std::string& path, TableSet& set) {
     std::ifstream in(path, std::ios::binary);
     if (!in) return path + ": cannot open";
     if (has_hdf5_signature(in, size)) {
-        const auto problem = load_hdf5_table(path, set);
+        const FileDigest digest = check_file_digest(path);
+        if (digest == FileDigest::differs)
+            return path + ": checksum mismatch: the file's SHA-256 is not the one stored when it "
+                          "was completed (corrupted)";
+        if (digest == FileDigest::unreadable) return path + ": cannot read";
+        const auto problem = load_hdf5_table(path, set, digest == FileDigest::matches);
         return problem.empty() ? problem : path + ": " + problem;
     }
     std::vector<unsigned char> bytes(static_cast<std::size_t>(size));

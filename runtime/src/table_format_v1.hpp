@@ -26,5 +26,8 @@ inline constexpr const char* attr_schema = "schema";
 inline constexpr const char* attr_schema_version = "schema_version";
 inline constexpr const char* attr_complete = "complete";
 inline constexpr const char* attr_options = "options"; // JSON; "steady"/"unsteady": which tables
+// "sha256 in the user block" when the file's digest is in its user block (file_digest.hpp).
+inline constexpr const char* attr_file_digest = "file_digest";
+inline constexpr const char* file_digest_kind = "sha256 in the user block";
 
 } // namespace propload::table_v1

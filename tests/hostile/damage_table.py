@@ -2,7 +2,10 @@
 """Makes a hostile copy of a good propload table: damage_table.py GOOD.h5 OUT.h5 DEFECT.
 
 Each defect is one of the layouts or contents issue 13 found accepted, crashing or costly; the
-tests expect propload to refuse the result with exit 2 and a message (hostile_tables.sh)."""
+tests expect propload to refuse the result with exit 2 and a message (hostile_tables.sh). The
+copy gets a fresh digest in its user block (as a hostile writer would give it), so that the
+check that refuses it is the one the defect is about, not the digest."""
+import hashlib
 import shutil
 import sys
 
@@ -67,3 +70,12 @@ with h5py.File(out, "r+") as f:
         f.move("/unsteady", "/unstebdy")
     else:
         sys.exit("unknown defect " + defect)
+
+# The digest block (schemas/table-v1.md): "propload-sha256 ", the SHA-256 of every byte after
+# the 512-byte user block, a newline.
+with open(out, "r+b") as f:
+    if f.read(16) == b"propload-sha256 ":
+        f.seek(512)
+        digest = hashlib.sha256(f.read()).hexdigest()
+        f.seek(0)
+        f.write(b"propload-sha256 " + digest.encode() + b"\n")
