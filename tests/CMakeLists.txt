@@ -137,6 +137,8 @@ propload_hostile_table(compound_names "/unsteady/d_beta: element type is not a c
 propload_hostile_table(external_storage "/steady/coefficients: data held in an external file")
 propload_hostile_table(missing_d_alpha "missing dataset /unsteady/d_alpha")
 propload_hostile_table(missing_unsteady_group "missing dataset /unsteady/d_alpha")
+propload_hostile_table(heap_zero_object "damaged global heap at byte [0-9]+")
+set_tests_properties(hostile_table_heap_zero_object PROPERTIES TIMEOUT 120) # the defect was a hang
 
 # The XFOIL pipeline (skipped when xfoil or xvfb-run is missing).
 foreach(t lift_slope regenerate no_convergence missing_xfoil bad_coordinates)

@@ -2,6 +2,7 @@
 
 #include "../io/input_error.hpp"
 #include "hdf5_attributes.hpp"
+#include "hdf5_global_heap.hpp"
 #include "table_file.hpp"
 #include "table_format_v1.hpp"
 #include "table_limits.hpp"
@@ -17,6 +18,8 @@ namespace v1 = table_v1;
 } // namespace
 
 TableSummary summarise_table(const std::string& path) {
+    if (const auto problem = rt::global_heap_problem(path); !problem.empty())
+        throw InputError(path + ": " + problem);
     rt::QuietHdf5Errors quiet;
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (file < 0) throw InputError(path + ": cannot open as HDF5 (not HDF5, truncated or damaged)");

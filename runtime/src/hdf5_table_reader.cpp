@@ -3,6 +3,7 @@
 // layouts the writer never makes: other element types, external or virtual storage, shapes
 // that disagree with the axes, datasets missing that the options say the file holds.
 #include "hdf5_attributes.hpp"
+#include "hdf5_global_heap.hpp"
 #include "table_file.hpp"
 #include "table_format_v1.hpp"
 #include "table_limits.hpp"
@@ -177,6 +178,7 @@ bool table_expected(hid_t file, const char* group, const std::optional<std::stri
 } // namespace
 
 std::string load_hdf5_table(const std::string& path, TableSet& set, bool digest_verified) {
+    if (auto problem = global_heap_problem(path); !problem.empty()) return problem;
     QuietHdf5Errors quiet;
     Handle file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
     if (file.id < 0) return "cannot open as HDF5 (truncated or damaged file)";

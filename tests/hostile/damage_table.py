@@ -68,8 +68,15 @@ with h5py.File(out, "r+") as f:
         f.move("/unsteady/d_alpha", "/unsteady/d_alphb")
     elif defect == "missing_unsteady_group":
         f.move("/unsteady", "/unstebdy")
-    else:
+    elif defect != "heap_zero_object":
         sys.exit("unknown defect " + defect)
+
+if defect == "heap_zero_object":  # found by fuzzing: HDF5 1.10 walked this heap forever
+    data = bytearray(open(out, "rb").read())
+    heap = data.find(b"GCOL\x01")
+    assert heap > 0, "no global heap collection"
+    data[heap + 16:heap + 32] = bytes(16)  # the first object: index 0 (free space), size 0
+    open(out, "wb").write(bytes(data))
 
 # The digest block (schemas/table-v1.md): "propload-sha256 ", the SHA-256 of every byte after
 # the 512-byte user block, a newline.

@@ -1,0 +1,12 @@
+#pragma once
+// HDF5 1.10 reads a global heap collection (where variable-length strings live) by walking its
+// objects, and walks forever when a free-space object has size 0 (found by fuzzing: a file of
+// 47 KB, one zeroed object header). Every collection of a file is walked here first, without
+// HDF5; returns an empty string, or where the file is damaged.
+#include <string>
+
+namespace propload::rt {
+
+std::string global_heap_problem(const std::string& path);
+
+} // namespace propload::rt
