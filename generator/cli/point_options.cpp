@@ -80,6 +80,13 @@ SteadyOptions steady_options(const PointArguments& args) {
     return options;
 }
 
+CaseFile read_case_file_warning(const std::string& path) {
+    auto case_file = read_case_file(path);
+    for (const auto& w : case_file.warnings)
+        std::cerr << "propload: warning: " << w << '\n';
+    return case_file;
+}
+
 PointAxes point_axes(const PointArguments& args, bool ranges_allowed) {
     if (args.pitch_deg.empty() == args.beta75_deg.empty()) {
         throw InputError("give exactly one of --pitch-deg and --beta75-deg");

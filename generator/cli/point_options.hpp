@@ -33,6 +33,9 @@ bool parse_command_line(
 
 SteadyOptions steady_options(const PointArguments& args);
 
+// read_case_file, its warnings (an extended blade table) printed to standard error.
+CaseFile read_case_file_warning(const std::string& path);
+
 // Values of one operating-point field: a single value or a START:STOP:STEP range (degrees for
 // angles, converted to radians).
 struct PointAxes {

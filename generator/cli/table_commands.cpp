@@ -70,7 +70,7 @@ int run_generate(int argc, char** argv) {
     if (settings.threads < 0 || settings.threads > 1024)
         throw InputError("--threads must lie in [0, 1024]");
     settings.progress = !quiet;
-    const auto case_file = read_case_file(case_path);
+    const auto case_file = read_case_file_warning(case_path);
     const auto grid = read_grid_spec(grid_path);
     TableProvenance p;
     p.program_version = program_version();
@@ -218,7 +218,7 @@ int run_lookup(int argc, char** argv) {
         return exit_ok;
     }
     const auto axes = point_axes(args, false);
-    const auto case_file = read_case_file(args.case_path);
+    const auto case_file = read_case_file_warning(args.case_path);
     const auto& propeller = case_file.propeller;
     const OperatingPoint op = single_point(propeller, axes);
     propload_rt_table* table = nullptr;

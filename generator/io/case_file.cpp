@@ -7,13 +7,23 @@
 
 #include "xml_document.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 
 namespace propload {
 
 namespace {
+
+struct BladeTableOptions {
+    bool r_over_r;
+    double hub_ratio;
+    double scale; // to SI
+    bool chord;   // positive values; clamped at 0 where extended
+    bool strict;  // refuse a table that does not span the blade
+};
 
 NumberTable blade_rows(const XmlDocument& doc, const xmlNode* node, const std::string& field) {
     auto t = parse_number_table(doc.content(node), {2, 2}, doc.path(), XmlDocument::line_of(node),
@@ -23,25 +33,53 @@ NumberTable blade_rows(const XmlDocument& doc, const xmlNode* node, const std::s
     return t;
 }
 
-// Converts the table's radial column to ndr and checks that it spans the blade.
+// The value at ndr `to` on the line through the first two (or last two) rows.
+double linear_extension(const std::vector<double>& ndr, const std::vector<double>& value,
+                        bool at_hub, double to) {
+    const std::size_t a = at_hub ? 0 : ndr.size() - 1, b = at_hub ? 1 : ndr.size() - 2;
+    return value[a] + (value[b] - value[a]) / (ndr[b] - ndr[a]) * (to - ndr[a]);
+}
+
+// Converts the table's radial column to ndr. A table that does not reach the hub or the tip
+// (NACA reports give 0.2 R to 0.975 R) is extended linearly to them, chord clamped at 0, with a
+// warning; with geometrySpan="strict" it is refused.
 CubicSpline blade_table(const XmlDocument& doc, const xmlNode* node, const std::string& field,
-                        bool r_over_r, double hub_ratio, double scale, bool positive) {
+                        const BladeTableOptions& o, std::vector<std::string>& warnings) {
     const auto t = blade_rows(doc, node, field);
     std::vector<double> ndr, value;
     for (std::size_t i = 0; i < t.rows.size(); ++i) {
         const double coordinate = t.rows[i][0];
-        ndr.push_back(r_over_r ? (coordinate - hub_ratio) / (1.0 - hub_ratio) : coordinate);
-        if (positive && !(t.rows[i][1] > 0.0)) {
+        ndr.push_back(o.r_over_r ? (coordinate - o.hub_ratio) / (1.0 - o.hub_ratio) : coordinate);
+        if (o.chord && !(t.rows[i][1] > 0.0)) {
             throw InputError(located(doc.path(), t.lines[i], field + ": chord must be positive"));
         }
-        value.push_back(t.rows[i][1] * scale);
+        value.push_back(t.rows[i][1] * o.scale);
     }
     constexpr double slack = 1e-6;
-    if (ndr.front() > slack || ndr.back() < 1.0 - slack) {
+    const bool short_at_hub = ndr.front() > slack, short_at_tip = ndr.back() < 1.0 - slack;
+    if (!short_at_hub && !short_at_tip) return CubicSpline(ndr, value);
+    const std::string span = o.r_over_r ? ", r/R from hubRadius/tipRadius to 1" : std::string();
+    if (o.strict)
         doc.fail(node, field + ": the table must span the blade from hub to tip (ndr 0 to 1" +
-                           std::string(r_over_r ? ", r/R from hubRadius/tipRadius to 1" : "") +
-                           ")");
+                           span + ") with geometrySpan=\"strict\"");
+    const auto clamped = [&](double v) { return o.chord ? std::max(v, 0.0) : v; };
+    if (short_at_hub) {
+        const double v = clamped(linear_extension(ndr, value, true, 0.0));
+        ndr.insert(ndr.begin(), 0.0);
+        value.insert(value.begin(), v);
     }
+    if (short_at_tip) {
+        const double v = clamped(linear_extension(ndr, value, false, 1.0));
+        ndr.push_back(1.0);
+        value.push_back(v);
+    }
+    char given[160];
+    std::snprintf(given, sizeof given, "%s covers %s %g to %g only", field.c_str(),
+                  o.r_over_r ? "r/R" : "ndr", t.rows.front()[0], t.rows.back()[0]);
+    warnings.push_back(located(doc.path(), XmlDocument::line_of(node),
+                               std::string(given) + ": extended linearly to the hub and the tip" +
+                                   (o.chord ? " (chord clamped at 0)" : "") +
+                                   "; geometrySpan=\"strict\" refuses such tables"));
     return CubicSpline(ndr, value);
 }
 
@@ -75,10 +113,15 @@ CaseFile read_case_file(const std::string& path) {
     }
     const bool r_over_r = coordinate == "rOverR";
     const double hub_ratio = geometry.hub_radius_m / geometry.tip_radius_m;
+    const std::string span = reader.attribute(geometry_node, "geometrySpan", "extend");
+    if (span != "extend" && span != "strict")
+        reader.fail(geometry_node, "geometrySpan must be 'extend' or 'strict', not '" + span + "'");
+    std::vector<std::string> warnings;
     geometry.chord_m = blade_table(reader, reader.child(geometry_node, "ChordTable"), "ChordTable",
-                                   r_over_r, hub_ratio, 1.0, true);
-    geometry.twist_rad = blade_table(reader, reader.child(geometry_node, "TwistTable"),
-                                     "TwistTable", r_over_r, hub_ratio, deg, false);
+                                   {r_over_r, hub_ratio, 1.0, true, span == "strict"}, warnings);
+    geometry.twist_rad =
+        blade_table(reader, reader.child(geometry_node, "TwistTable"), "TwistTable",
+                    {r_over_r, hub_ratio, deg, false, span == "strict"}, warnings);
 
     const xmlNode* set_node = reader.child(root, "AirfoilSet");
     std::vector<AirfoilSet::Section> sections;
@@ -102,7 +145,8 @@ CaseFile read_case_file(const std::string& path) {
     if (sections.empty()) reader.fail(set_node, "AirfoilSet needs at least one <CoefTable>");
 
     return {path, reader.text(),
-            Propeller(name, std::move(geometry), AirfoilSet(std::move(sections)))};
+            Propeller(name, std::move(geometry), AirfoilSet(std::move(sections))),
+            std::move(warnings)};
 }
 
 } // namespace propload

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <vector>
 
@@ -42,6 +43,10 @@ bool walk_ends(const std::vector<unsigned char>& c) {
 } // namespace
 
 std::string global_heap_problem(const std::string& path) {
+    std::error_code error; // the walk reads to the end: never /dev/zero or a FIFO
+    const auto status = std::filesystem::status(path, error);
+    if (!std::filesystem::exists(status)) return ""; // HDF5 says it cannot open it
+    if (!std::filesystem::is_regular_file(status)) return "not a regular file";
     std::ifstream in(path, std::ios::binary);
     std::ifstream collection_in(path, std::ios::binary);
     if (!in || !collection_in) return "";
