@@ -61,7 +61,7 @@ propload_cli(unsteady_nan_freq 2 "--freq: 'nan' is not a finite number" unsteady
 propload_cli(unsteady_bad_wrt 2 "--wrt must be 'alpha' or 'beta', not 'gamma'" unsteady --case ${navy} --J 0.8 --beta75-deg 25 --freq 1 --wrt gamma)
 
 # Table generation on real files (h5diff, h5py from Debian's hdf5-tools and python3-h5py).
-foreach(t threads resume damage h5py file_size_limit replace_killed)
+foreach(t threads resume damage h5py file_size_limit replace_killed user_block)
   add_test(NAME table_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/table/table_tests.sh $<TARGET_FILE:propload>
                                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/table_${t} ${t})
 endforeach()
@@ -105,7 +105,8 @@ propload_cli(lookup 0 "CFx +[-0-9.e+]+ +[-0-9.e+]+ " lookup --table ${CMAKE_CURR
 set_tests_properties(cli_lookup PROPERTIES FIXTURES_REQUIRED runtime_table)
 
 # Hostile inputs and values (tests/hostile/hostile_inputs.sh): exit 2 with a located message.
-foreach(t entity_expansion dev_zero grid_row_count_wrap grid_too_many_points grid_beyond_the_model values_beyond_the_model)
+foreach(t entity_expansion dev_zero grid_row_count_wrap grid_too_many_points grid_beyond_the_model values_beyond_the_model
+          small_defects)
   add_test(NAME hostile_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_inputs.sh $<TARGET_FILE:propload>
                                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hostile_${t} ${t})
   set_tests_properties(hostile_${t} PROPERTIES TIMEOUT 120) # the defects were unbounded reads

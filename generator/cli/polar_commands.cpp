@@ -9,6 +9,8 @@
 #include "provenance.hpp"
 #include "value_range.hpp"
 
+#include <boost/optional.hpp>
+
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -21,7 +23,8 @@ namespace {
 
 int run_polar_extend(int argc, char** argv) {
     std::string input, output, method = "viterna";
-    double aspect_ratio = 0.0, max_drag = 0.0, step_deg = 1.0;
+    boost::optional<double> aspect_ratio, max_drag; // given or not: 0 is a value, and refused
+    double step_deg = 1.0;
     po::options_description options("propload polar extend");
     options.add_options()("input", po::value(&input)->required(),
                           "polar to extend (alpha_deg cL cD, or a CSV export with a header)")(
@@ -47,17 +50,16 @@ int run_polar_extend(int argc, char** argv) {
         settings.method = ExtensionMethod::flat_plate;
     else
         throw InputError("--method must be 'viterna' or 'flat-plate', not '" + method + "'");
-    if (aspect_ratio != 0.0 && max_drag != 0.0)
-        throw InputError("give --aspect-ratio or --cd-max, not both");
-    if (aspect_ratio != 0.0) {
-        if (!(aspect_ratio > 0.0 && std::isfinite(aspect_ratio)))
+    if (aspect_ratio && max_drag) throw InputError("give --aspect-ratio or --cd-max, not both");
+    if (aspect_ratio) {
+        if (!(*aspect_ratio > 0.0 && std::isfinite(*aspect_ratio)))
             throw InputError("--aspect-ratio must be positive");
-        settings.max_drag = max_drag_from_aspect_ratio(aspect_ratio);
+        settings.max_drag = max_drag_from_aspect_ratio(*aspect_ratio);
     }
-    if (max_drag != 0.0) {
-        if (!(max_drag > 0.0 && std::isfinite(max_drag)))
+    if (max_drag) {
+        if (!(*max_drag > 0.0 && std::isfinite(*max_drag)))
             throw InputError("--cd-max must be positive");
-        settings.max_drag = max_drag;
+        settings.max_drag = *max_drag;
     }
     if (!(step_deg >= 0.05 && step_deg <= 10.0))
         throw InputError("--step-deg must lie in [0.05, 10]");

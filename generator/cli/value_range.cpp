@@ -11,7 +11,7 @@ double parse_finite(const std::string& text, const std::string& option) {
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value)) {
-        throw InputError("--" + option + ": '" + text + "' is not a finite number");
+        throw InputError("--" + option + ": '" + excerpt(text) + "' is not a finite number");
     }
     return value;
 }

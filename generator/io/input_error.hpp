@@ -4,6 +4,7 @@
 // it into exit code 2.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace propload {
 
@@ -14,5 +15,9 @@ class InputError : public std::runtime_error {
 
 // "file:line: what" (line 0 is left out).
 std::string located(const std::string& file, long line, const std::string& what);
+
+// A token of the input for a message, cut to its first 40 characters when longer (a message
+// never echoes megabytes of input).
+std::string excerpt(std::string_view token);
 
 } // namespace propload

@@ -45,7 +45,7 @@ NumberTable parse_number_table(std::string_view text, TableShape shape, const st
             if (ec != std::errc() || ptr != token.data() + token.size() || !std::isfinite(value)) {
                 throw InputError(
                     located(source, this_line,
-                            field + ": '" + std::string(token) + "' is not a finite number"));
+                            field + ": '" + excerpt(token) + "' is not a finite number"));
             }
             row.push_back(value);
             line =

@@ -37,6 +37,10 @@ PolarFile read_polar_file(const std::string& path, PolarCoverage coverage) {
                                      " rows; at least 4 are needed"));
     }
     require_increasing_first_column(table, path, "alpha_deg");
+    for (std::size_t i = 0; i < table.rows.size(); ++i) {
+        if (table.rows[i][2] < 0.0)
+            throw InputError(located(path, table.lines[i], "cD must not be negative"));
+    }
     const double first = table.rows.front()[0], last = table.rows.back()[0];
     if (coverage == PolarCoverage::solver_range && (first > -90.0 + 1e-9 || last < 90.0 - 1e-9)) {
         char range[96];

@@ -118,7 +118,7 @@ double XmlDocument::number(const xmlNode* node, const char* name) const {
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value)) {
-        fail(node, "<" + name_of(node) + ">: attribute '" + name + "' = '" + text +
+        fail(node, "<" + name_of(node) + ">: attribute '" + name + "' = '" + excerpt(text) +
                        "' is not a finite number");
     }
     return value;

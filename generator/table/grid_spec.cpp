@@ -55,9 +55,9 @@ std::vector<double> read_axis(const XmlDocument& doc, const xmlNode* axis,
                         std::from_chars(token.data(), token.data() + token.size(), v);
                     if (ec != std::errc() || ptr != token.data() + token.size() ||
                         !std::isfinite(v)) {
-                        throw InputError(
-                            located(doc.path(), line,
-                                    "axis '" + name + "': '" + token + "' is not a finite number"));
+                        throw InputError(located(doc.path(), line,
+                                                 "axis '" + name + "': '" + excerpt(token) +
+                                                     "' is not a finite number"));
                     }
                     append(piece, v);
                 }

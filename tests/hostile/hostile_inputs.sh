@@ -85,6 +85,19 @@ values_beyond_the_model)
   cp "$bad/good_polar.polar" .
   expect 2 "tip.xml:2: tipRadius must not exceed 50 .metres." -- "$propload" eval --case tip.xml --J 0.5 --pitch-deg 20
   ;;
+small_defects)
+  # polar extend --cd-max 0 / --aspect-ratio 0 silently used the default; negative cD accepted;
+  # a 10 MB token was echoed whole in the message.
+  expect 2 "--cd-max must be positive" -- "$propload" polar extend "$bad/good_polar.polar" out.polar --cd-max 0
+  expect 2 "--aspect-ratio must be positive" -- "$propload" polar extend "$bad/good_polar.polar" out.polar --aspect-ratio 0
+  [[ ! -e out.polar ]] || { echo "a polar was written"; exit 1; }
+  printf '# alpha_deg cL cD\n-10 -0.8 0.02\n-5 -0.3 0.01\n0 0.2 0.008\n5 0.7 -0.01\n10 1.1 0.02\n' >negative.polar
+  expect 2 "negative.polar:5: cD must not be negative" -- "$propload" polar extend negative.polar out.polar
+  /usr/bin/python3 -c "print('0 0 ' + '1' * 10000000 + 'x')" >long_token.polar
+  out=$("$propload" polar extend long_token.polar out.polar 2>&1) && { echo "a 10 MB token was accepted"; exit 1; }
+  (( ${#out} < 1000 )) || { echo "the message is ${#out} characters long"; exit 1; }
+  grep -q "(10000001 characters)" <<<"$out" || { echo "no excerpt in: $out"; exit 1; }
+  ;;
 *)
   echo "unknown test $test"; exit 1
   ;;

@@ -104,6 +104,24 @@ file_size_limit)
   "$propload" generate --case "$thesis" --grid "$small" -o complete.h5 --quiet
   "$propload" inspect complete.h5 --json | grep -q '"axis_J_size": 3' || fail "the regenerated table did not replace the old one"
   ;;
+user_block)
+  # A table behind a user block (h5jam) of a table without a digest (propload 0.1's kind) is read;
+  # a table whose digest block h5jam replaced is refused, since its digest cannot be checked.
+  "$propload" generate --case "$thesis" --grid "$small" -o plain.h5 --quiet
+  $python -c "import h5py; f = h5py.File('plain.h5', 'r+'); del f.attrs['file_digest']"
+  { printf 'a user block of another program\n'; head -c 600 /dev/zero; } >block.txt
+  h5jam -i plain.h5 -u block.txt -o jammed.h5 --clobber >/dev/null
+  head -c 32 jammed.h5 | grep -q "another program" || fail "h5jam wrote no user block"
+  [[ "$(head -c 1028 jammed.h5 | tail -c 4)" == $'\x89HDF' ]] || fail "the HDF5 signature is not at 1024"
+  "$propload" inspect jammed.h5 --check >out.txt 2>&1 || { cat out.txt; fail "a table behind a user block was refused"; }
+  "$propload" lookup --table jammed.h5 --case "$thesis" --J 0.9 --pitch-deg 25 >/dev/null || fail "lookup behind a user block"
+  "$propload" generate --case "$thesis" --grid "$small" -o digest.h5 --quiet
+  h5jam -i digest.h5 -u block.txt -o jammed_digest.h5 --clobber >/dev/null
+  set +e
+  "$propload" inspect jammed_digest.h5 --check >out.txt 2>&1; rc=$?
+  set -e
+  [[ $rc -eq 2 ]] && grep -q "digest" out.txt || { cat out.txt; fail "a table without its digest block passed"; }
+  ;;
 replace_killed)
   # SIGKILL while regenerating over a complete table: the table at the output path is unharmed.
   "$propload" generate --case "$thesis" --grid "$small" -o table.h5 --quiet
