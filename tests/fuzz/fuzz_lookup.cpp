@@ -18,8 +18,8 @@ propload_rt_table* open_table(bool uniform, unsigned options) {
     propload::rt::TableSet set;
     for (unsigned k = 0; k < propload::rt::table_kind_count; ++k) {
         propload::rt::LookupTable t;
-        const std::vector<double> axis =
-            uniform ? std::vector<double>{-1.0, 0.0, 1.0, 2.0} : std::vector<double>{-1.0, 0.1, 0.15, 3.0};
+        const std::vector<double> axis = uniform ? std::vector<double>{-1.0, 0.0, 1.0, 2.0}
+                                                 : std::vector<double>{-1.0, 0.1, 0.15, 3.0};
         for (auto& a : t.axes)
             a = GridAxis(axis);
         t.components = k == 0 ? 6 : 12;
@@ -50,13 +50,13 @@ void check(const double* v, std::size_t n, unsigned flags, bool clamped) {
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static propload_rt_table* tables[4] = {open_table(true, PROPLOAD_RT_CLAMP),
-                                           open_table(false, PROPLOAD_RT_CLAMP),
-                                           open_table(true, PROPLOAD_RT_EXTRAPOLATE),
-                                           open_table(false, PROPLOAD_RT_EXTRAPOLATE)};
+    static propload_rt_table* tables[4] = {
+        open_table(true, PROPLOAD_RT_CLAMP), open_table(false, PROPLOAD_RT_CLAMP),
+        open_table(true, PROPLOAD_RT_EXTRAPOLATE), open_table(false, PROPLOAD_RT_EXTRAPOLATE)};
     propload_rt_hint hint{};
     if (size >= sizeof hint) std::memcpy(&hint, data, sizeof hint); // any hint, even nonsense
-    for (std::size_t offset = 0; offset + 4 * sizeof(double) <= size; offset += 4 * sizeof(double)) {
+    for (std::size_t offset = 0; offset + 4 * sizeof(double) <= size;
+         offset += 4 * sizeof(double)) {
         double x[4];
         std::memcpy(x, data + offset, sizeof x);
         for (int k = 0; k < 4; ++k) {

@@ -7,7 +7,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const propload::fuzz::InputFile file(data, size, ".polar");
-    for (const auto coverage : {propload::PolarCoverage::any, propload::PolarCoverage::solver_range}) {
+    for (const auto coverage :
+         {propload::PolarCoverage::any, propload::PolarCoverage::solver_range}) {
         try {
             propload::read_polar_file(file.path(), coverage);
         } catch (const propload::InputError&) {
