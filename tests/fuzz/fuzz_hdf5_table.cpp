@@ -1,5 +1,8 @@
 // libFuzzer: the HDF5 table loader (through propload_rt_open on a file), and lookups on what it
-// accepts. Seeds: tables made by propload generate (tests/fuzz/make_corpora.sh).
+// accepts. Seeds: a table made by propload generate (tests/fuzz/make_seeds.sh). An input with a
+// digest block gets its digest recomputed, as a hostile writer would: else nearly every mutation
+// would stop at the digest check and HDF5's parsing would go unexercised.
+#include "file_digest.hpp"
 #include "fuzz_input_file.hpp"
 #include "propload/runtime.h"
 
@@ -18,6 +21,8 @@ const bool quiet = [] {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     (void)quiet;
     const propload::fuzz::InputFile file(data, size, ".h5");
+    if (propload::rt::check_file_digest(file.path()) == propload::rt::FileDigest::differs)
+        propload::rt::store_file_digest(file.path());
     propload_rt_table* table = nullptr;
     char err[256];
     if (propload_rt_open(file.path().c_str(), &table, err, sizeof err) != 0) return 0;
