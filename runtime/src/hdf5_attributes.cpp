@@ -12,6 +12,7 @@ QuietHdf5Errors::~QuietHdf5Errors() {
 
 namespace {
 constexpr std::size_t max_string_bytes = std::size_t{64} << 20; // the case and grid texts fit
+constexpr hssize_t max_attribute_elements = 1024;               // metadata, not data
 
 // Elements of an attribute's dataspace (0 when it cannot be told, or is null).
 hssize_t element_count(hid_t attribute) {
@@ -50,7 +51,6 @@ std::optional<std::string> read_string_attribute(hid_t object, const char* name)
 }
 
 namespace {
-constexpr hssize_t max_attribute_elements = 1024;
 
 template <class T>
 std::vector<T> read_numbers(hid_t object, const char* name, hid_t memory_type) {
