@@ -106,7 +106,7 @@ set_tests_properties(cli_lookup PROPERTIES FIXTURES_REQUIRED runtime_table)
 
 # Hostile inputs and values (tests/hostile/hostile_inputs.sh): exit 2 with a located message.
 foreach(t entity_expansion dev_zero grid_row_count_wrap grid_too_many_points grid_beyond_the_model values_beyond_the_model
-          small_defects)
+          small_defects report_geometry)
   add_test(NAME hostile_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_inputs.sh $<TARGET_FILE:propload>
                                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hostile_${t} ${t})
   set_tests_properties(hostile_${t} PROPERTIES TIMEOUT 120) # the defects were unbounded reads

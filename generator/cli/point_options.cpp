@@ -40,6 +40,13 @@ void add_point_options(po::options_description& options, PointArguments& args) {
         "phase-lag", po::bool_switch(&args.phase_lag),
         "apply the steady phase lag of the in-plane loads (sec. 2.6)")(
         "json", po::bool_switch(&args.json), "print one JSON object");
+    add_strict_geometry_option(options, args.strict_geometry);
+}
+
+void add_strict_geometry_option(po::options_description& options, bool& strict_geometry) {
+    options.add_options()("strict-geometry", po::bool_switch(&strict_geometry),
+                          "refuse blade tables that stop short of the hub or the tip (instead "
+                          "of extending them)");
 }
 
 bool parse_command_line(int argc, char** argv, const po::options_description& options,
@@ -80,8 +87,8 @@ SteadyOptions steady_options(const PointArguments& args) {
     return options;
 }
 
-CaseFile read_case_file_warning(const std::string& path) {
-    auto case_file = read_case_file(path);
+CaseFile read_case_file_warning(const std::string& path, bool strict_geometry) {
+    auto case_file = read_case_file(path, strict_geometry);
     for (const auto& w : case_file.warnings)
         std::cerr << "propload: warning: " << w << '\n';
     return case_file;

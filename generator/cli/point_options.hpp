@@ -19,10 +19,11 @@ struct PointArguments {
     std::string azimuth_rule = "periodic";
     bool phase_lag = false;
     bool json = false;
+    bool strict_geometry = false;
 };
 
 // Adds --case --J --pitch-deg --beta75-deg --alpha-deg --beta-deg --tol --azimuth-rule
-// --phase-lag --json.
+// --phase-lag --json --strict-geometry.
 void add_point_options(boost::program_options::options_description& options, PointArguments& args);
 
 // Parses argv after the command name; prints help and returns false on --help.
@@ -34,7 +35,10 @@ bool parse_command_line(
 SteadyOptions steady_options(const PointArguments& args);
 
 // read_case_file, its warnings (an extended blade table) printed to standard error.
-CaseFile read_case_file_warning(const std::string& path);
+CaseFile read_case_file_warning(const std::string& path, bool strict_geometry);
+// Adds --strict-geometry.
+void add_strict_geometry_option(boost::program_options::options_description& options,
+                                bool& strict_geometry);
 
 // Values of one operating-point field: a single value or a START:STOP:STEP range (degrees for
 // angles, converted to radians).

@@ -30,7 +30,7 @@ int run_eval(int argc, char** argv) {
     const auto axes = point_axes(args, false);
     auto options_steady = steady_options(args);
     options_steady.count_multiple_solutions = true;
-    const auto case_file = read_case_file_warning(args.case_path);
+    const auto case_file = read_case_file_warning(args.case_path, args.strict_geometry);
     const auto& propeller = case_file.propeller;
     const OperatingPoint op = single_point(propeller, axes);
     std::vector<SectionRecord> sections;
@@ -61,7 +61,7 @@ int run_sweep(int argc, char** argv) {
     }
     const auto axes = point_axes(args, true);
     const auto options_steady = steady_options(args);
-    const auto case_file = read_case_file_warning(args.case_path);
+    const auto case_file = read_case_file_warning(args.case_path, args.strict_geometry);
     const auto& propeller = case_file.propeller;
     bool all_converged = true;
     std::cout << steady_csv_header() << ",stalled_075R\n";
@@ -101,7 +101,7 @@ int run_best_pitch(int argc, char** argv) {
     args.pitch_deg = "0";
     const auto axes = point_axes(args, false);
     if (!(max_deg > min_deg)) throw InputError("--pitch-max-deg must exceed --pitch-min-deg");
-    const auto case_file = read_case_file_warning(args.case_path);
+    const auto case_file = read_case_file_warning(args.case_path, args.strict_geometry);
     const auto& propeller = case_file.propeller;
     const auto best = best_pitch(propeller, OperatingPoint{axes.advance_ratio[0], 0.0, 0.0, 0.0},
                                  min_deg * deg, max_deg * deg, steady_options(args));

@@ -53,7 +53,7 @@ void print_estimate(const char* name, const ErrorEstimate& e) {
 int run_generate(int argc, char** argv) {
     std::string case_path, grid_path, output;
     GenerateSettings settings;
-    bool quiet = false;
+    bool quiet = false, strict_geometry = false;
     po::options_description options("propload generate");
     options.add_options()("case", po::value(&case_path)->required(), "propeller case file (XML)")(
         "grid", po::value(&grid_path)->required(), "grid spec (XML, schemas/grid.xsd)")(
@@ -62,6 +62,7 @@ int run_generate(int argc, char** argv) {
         "resume", po::bool_switch(&settings.resume),
         "compute only the rows missing from an interrupted OUT")("quiet", po::bool_switch(&quiet),
                                                                  "no progress or summary");
+    add_strict_geometry_option(options, strict_geometry);
     if (!parse_command_line(argc, argv, options,
                             "usage: propload generate --case FILE --grid FILE -o OUT.h5 [--threads "
                             "N] [--resume] [--quiet]")) {
@@ -70,7 +71,7 @@ int run_generate(int argc, char** argv) {
     if (settings.threads < 0 || settings.threads > 1024)
         throw InputError("--threads must lie in [0, 1024]");
     settings.progress = !quiet;
-    const auto case_file = read_case_file_warning(case_path);
+    const auto case_file = read_case_file_warning(case_path, strict_geometry);
     const auto grid = read_grid_spec(grid_path);
     TableProvenance p;
     p.program_version = program_version();
@@ -218,7 +219,7 @@ int run_lookup(int argc, char** argv) {
         return exit_ok;
     }
     const auto axes = point_axes(args, false);
-    const auto case_file = read_case_file_warning(args.case_path);
+    const auto case_file = read_case_file_warning(args.case_path, args.strict_geometry);
     const auto& propeller = case_file.propeller;
     const OperatingPoint op = single_point(propeller, axes);
     propload_rt_table* table = nullptr;

@@ -51,7 +51,7 @@ int run_unsteady(int argc, char** argv) {
     }
     const auto axes = point_axes(args, false);
     const auto steady_opts = steady_options(args);
-    const auto case_file = read_case_file_warning(args.case_path);
+    const auto case_file = read_case_file_warning(args.case_path, args.strict_geometry);
     const auto& propeller = case_file.propeller;
     const OperatingPoint op = single_point(propeller, axes);
     const auto result = unsteady_derivatives(propeller, op, wrt, frequencies, steady_opts);

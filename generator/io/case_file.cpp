@@ -61,7 +61,8 @@ CubicSpline blade_table(const XmlDocument& doc, const xmlNode* node, const std::
     const std::string span = o.r_over_r ? ", r/R from hubRadius/tipRadius to 1" : std::string();
     if (o.strict)
         doc.fail(node, field + ": the table must span the blade from hub to tip (ndr 0 to 1" +
-                           span + ") with geometrySpan=\"strict\"");
+                           span +
+                           ") in strict mode (geometrySpan=\"strict\" or --strict-geometry)");
     const auto clamped = [&](double v) { return o.chord ? std::max(v, 0.0) : v; };
     if (short_at_hub) {
         const double v = clamped(linear_extension(ndr, value, true, 0.0));
@@ -85,7 +86,7 @@ CubicSpline blade_table(const XmlDocument& doc, const xmlNode* node, const std::
 
 } // namespace
 
-CaseFile read_case_file(const std::string& path) {
+CaseFile read_case_file(const std::string& path, bool strict_geometry) {
     const XmlDocument reader(path, "Propeller", "case file");
     const xmlNode* root = reader.root();
     const std::string name = reader.attribute(root, "name");
@@ -116,12 +117,13 @@ CaseFile read_case_file(const std::string& path) {
     const std::string span = reader.attribute(geometry_node, "geometrySpan", "extend");
     if (span != "extend" && span != "strict")
         reader.fail(geometry_node, "geometrySpan must be 'extend' or 'strict', not '" + span + "'");
+    const bool strict = strict_geometry || span == "strict";
     std::vector<std::string> warnings;
     geometry.chord_m = blade_table(reader, reader.child(geometry_node, "ChordTable"), "ChordTable",
-                                   {r_over_r, hub_ratio, 1.0, true, span == "strict"}, warnings);
+                                   {r_over_r, hub_ratio, 1.0, true, strict}, warnings);
     geometry.twist_rad =
         blade_table(reader, reader.child(geometry_node, "TwistTable"), "TwistTable",
-                    {r_over_r, hub_ratio, deg, false, span == "strict"}, warnings);
+                    {r_over_r, hub_ratio, deg, false, strict}, warnings);
 
     const xmlNode* set_node = reader.child(root, "AirfoilSet");
     std::vector<AirfoilSet::Section> sections;

@@ -27,7 +27,8 @@ struct CaseFile {
     std::vector<std::string> warnings; // located, for the user: what the reader assumed
 };
 
-// Throws InputError naming the file, line and field.
-CaseFile read_case_file(const std::string& path);
+// Throws InputError naming the file, line and field. strict_geometry refuses blade tables that
+// stop short of the hub or the tip whatever the file's geometrySpan says (--strict-geometry).
+CaseFile read_case_file(const std::string& path, bool strict_geometry = false);
 
 } // namespace propload

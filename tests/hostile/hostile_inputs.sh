@@ -98,6 +98,23 @@ small_defects)
   (( ${#out} < 1000 )) || { echo "the message is ${#out} characters long"; exit 1; }
   grep -q "(10000001 characters)" <<<"$out" || { echo "no excerpt in: $out"; exit 1; }
   ;;
+report_geometry)
+  # A NACA-report blade table (0.2 R to 0.975 R, hub 0.15 R): extended with a warning naming the
+  # span given; --strict-geometry (every command) and geometrySpan="strict" refuse it.
+  cp "$bad/good_polar.polar" .
+  sed -e 's/hubRadius="0.2"/hubRadius="0.15" radialCoordinate="rOverR"/' \
+      -e 's/^      0.0 /      0.2 /' -e 's/^      1.0 /      0.975 /' "$bad/good.xml" >report.xml
+  expect 0 "warning: report.xml:3: ChordTable covers r/R 0.2 to 0.975 only: extended linearly" -- \
+    "$propload" eval --case report.xml --J 0.5 --pitch-deg 20
+  expect 2 "report.xml:3: ChordTable: the table must span the blade" -- \
+    "$propload" eval --case report.xml --J 0.5 --pitch-deg 20 --strict-geometry
+  grid '<Values>0.5</Values>' '<Values>20</Values>' '<Values>0</Values>' '<Values>0</Values>' >one.grid.xml
+  expect 2 "report.xml:3: ChordTable: the table must span the blade" -- \
+    "$propload" generate --case report.xml --grid one.grid.xml -o "$work/never.h5" --strict-geometry
+  sed 's/radialCoordinate="rOverR"/radialCoordinate="rOverR" geometrySpan="strict"/' report.xml >strict.xml
+  expect 2 "strict.xml:3: ChordTable: the table must span the blade" -- \
+    "$propload" eval --case strict.xml --J 0.5 --pitch-deg 20
+  ;;
 *)
   echo "unknown test $test"; exit 1
   ;;

@@ -139,6 +139,8 @@ BOOST_AUTO_TEST_CASE(strict_geometry_span_refuses_short_tables) {
                        std::string::npos,
                    e.what());
     }
+    // The same without the attribute, strict by the reader's argument (--strict-geometry).
+    BOOST_CHECK_THROW(read_case_file(naca_report_case(""), true), InputError);
     // Tables that span the blade give no warning.
     for (const char* name : {"navy5868-9", "thesis_listing31", "beaver"})
         BOOST_TEST(read_case_file(test::source_path(std::string("cases/") + name + "/case.xml"))
