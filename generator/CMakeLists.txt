@@ -47,7 +47,6 @@ set_source_files_properties(io/companion_library.cpp PROPERTIES COMPILE_DEFINITI
 set_target_properties(propload_model propload_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(propload_table STATIC
-  table/sha256.cpp
   table/grid_spec.cpp
   table/table_writer.cpp
   table/table_generator.cpp

@@ -6,14 +6,15 @@
 find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(propload_rt_core OBJECT src/grid_axis.cpp src/lookup_table.cpp src/table_set.cpp src/rt_binary.cpp
-                                    src/table_file.cpp src/c_api.cpp
-                                    src/flag_text.cpp)
+                                    src/table_file.cpp src/sha256.cpp src/file_digest.cpp
+                                    src/c_api.cpp src/flag_text.cpp)
 set_target_properties(propload_rt_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(propload_rt_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                    $<INSTALL_INTERFACE:include>)
 target_link_libraries(propload_rt_core PRIVATE propload_warnings)
 
-add_library(propload_rt_hdf5_loader OBJECT src/hdf5_table_reader.cpp src/hdf5_attributes.cpp)
+add_library(propload_rt_hdf5_loader OBJECT src/hdf5_table_reader.cpp src/hdf5_attributes.cpp
+                                           src/hdf5_global_heap.cpp)
 set_target_properties(propload_rt_hdf5_loader PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(propload_rt_hdf5_loader PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(propload_rt_hdf5_loader PRIVATE ${HDF5_C_DEFINITIONS} ${HDF5_DEFINITIONS})

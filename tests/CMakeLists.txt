@@ -22,6 +22,8 @@ propload_test(test_unsteady)
 propload_test(test_quadrature)
 propload_test(test_runtime_lookup)
 propload_test(test_runtime_tables)
+propload_test(test_runtime_hostile)
+propload_test(test_converged_is_finite)
 
 # The CLI: exit codes and messages (tests/cli/expect.sh CODE REGEX -- command...).
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
@@ -60,11 +62,11 @@ propload_cli(unsteady_nan_freq 2 "--freq: 'nan' is not a finite number" unsteady
 propload_cli(unsteady_bad_wrt 2 "--wrt must be 'alpha' or 'beta', not 'gamma'" unsteady --case ${navy} --J 0.8 --beta75-deg 25 --freq 1 --wrt gamma)
 
 # Table generation on real files (h5diff, h5py from Debian's hdf5-tools and python3-h5py).
-foreach(t threads resume damage h5py)
+foreach(t threads resume damage h5py file_size_limit replace_killed user_block)
   add_test(NAME table_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/table/table_tests.sh $<TARGET_FILE:propload>
                                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/table_${t} ${t})
 endforeach()
-set_tests_properties(table_resume PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(table_resume table_replace_killed PROPERTIES RUN_SERIAL TRUE)
 # The MPI test needs a propload built with -DPROPLOAD_MPI=ON (scripts/run_tests.sh builds one).
 set(PROPLOAD_MPI_EXECUTABLE "" CACHE FILEPATH "propload built with PROPLOAD_MPI=ON, for the 2-rank test")
 if(PROPLOAD_MPI_EXECUTABLE)
@@ -102,6 +104,44 @@ add_test(NAME validation_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_
          $<TARGET_FILE:propload> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/validation_report)
 propload_cli(lookup 0 "CFx +[-0-9.e+]+ +[-0-9.e+]+ " lookup --table ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5 --case ${thesis} --J 0.9 --pitch-deg 25 --alpha-deg 5)
 set_tests_properties(cli_lookup PROPERTIES FIXTURES_REQUIRED runtime_table)
+
+# Hostile inputs and values (tests/hostile/hostile_inputs.sh): exit 2 with a located message.
+foreach(t entity_expansion dev_zero grid_row_count_wrap grid_too_many_points grid_beyond_the_model values_beyond_the_model
+          small_defects report_geometry)
+  add_test(NAME hostile_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_inputs.sh $<TARGET_FILE:propload>
+                                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hostile_${t} ${t})
+  set_tests_properties(hostile_${t} PROPERTIES TIMEOUT 120) # the defects were unbounded reads
+endforeach()
+
+# Single-bit flips anywhere in a good table are refused (the digest in the user block).
+add_test(NAME hostile_table_bit_flips COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hostile/bit_flips.py
+         $<TARGET_FILE:propload> ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5 ${CMAKE_CURRENT_BINARY_DIR}/bit_flips)
+set_tests_properties(hostile_table_bit_flips PROPERTIES FIXTURES_REQUIRED runtime_table)
+
+# Hostile copies of a good table (tests/hostile/damage_table.py): refused with exit 2 and a message.
+macro(propload_hostile_table defect regex)
+  add_test(NAME hostile_table_${defect} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_tables.sh
+           $<TARGET_FILE:propload> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5
+           ${CMAKE_CURRENT_BINARY_DIR}/hostile_tables ${defect} "${regex}")
+  set_tests_properties(hostile_table_${defect} PROPERTIES FIXTURES_REQUIRED runtime_table)
+endmacro()
+propload_hostile_table(schema_array "not a propload table")
+propload_hostile_table(schema_fixed_array "not a propload table")
+propload_hostile_table(version_array "unsupported table format version")
+propload_hostile_table(status_larger "/steady/status: size does not match its axes")
+propload_hostile_table(inf_value "table 0: point 0 holds a value that is not finite")
+propload_hostile_table(nan_derivative "table 1: point 0 holds a value that is not finite")
+propload_hostile_table(huge_axis "axis /axes/J has 67108864 points .1 to 100000.")
+propload_hostile_table(subnormal_axis "axis /axes/alpha: cell 0 is too narrow")
+propload_hostile_table(float32_coefficients "/steady/coefficients: element type is not float64")
+propload_hostile_table(integer_status "/steady/status: element type is not uint8")
+propload_hostile_table(integer_axis "/axes/pitch: element type is not float64")
+propload_hostile_table(compound_names "/unsteady/d_beta: element type is not a compound of float64 fields r and i")
+propload_hostile_table(external_storage "/steady/coefficients: data held in an external file")
+propload_hostile_table(missing_d_alpha "missing dataset /unsteady/d_alpha")
+propload_hostile_table(missing_unsteady_group "missing dataset /unsteady/d_alpha")
+propload_hostile_table(heap_zero_object "damaged global heap at byte [0-9]+")
+set_tests_properties(hostile_table_heap_zero_object PROPERTIES TIMEOUT 120) # the defect was a hang
 
 # The XFOIL pipeline (skipped when xfoil is missing).
 foreach(t lift_slope regenerate no_convergence missing_xfoil bad_coordinates)

@@ -43,6 +43,13 @@ void add_point_options(po::options_description& options, PointArguments& args) {
         "phase-lag", po::bool_switch(&args.phase_lag),
         "apply the steady phase lag of the in-plane loads (sec. 2.6)")(
         "json", po::bool_switch(&args.json), "print one JSON object");
+    add_strict_geometry_option(options, args.strict_geometry);
+}
+
+void add_strict_geometry_option(po::options_description& options, bool& strict_geometry) {
+    options.add_options()("strict-geometry", po::bool_switch(&strict_geometry),
+                          "refuse blade tables that stop short of the hub or the tip (instead "
+                          "of extending them)");
 }
 
 bool parse_command_line(int argc, char** argv, const po::options_description& options,
@@ -69,8 +76,8 @@ bool parse_command_line(int argc, char** argv, const po::options_description& op
 
 SteadyOptions steady_options(const PointArguments& args) {
     SteadyOptions options;
-    if (!(args.tolerance > 0.0 && args.tolerance < 0.1))
-        throw InputError("--tol must lie in (0, 0.1)");
+    if (!(args.tolerance >= min_tolerance && args.tolerance < max_tolerance))
+        throw InputError("--tol must lie in [1e-7, 0.1)");
     options.integration.tolerance = args.tolerance;
     if (args.quadrature == "clenshaw-curtis") {
         options.integration.radial_rule = RadialRule::clenshaw_curtis;
@@ -93,6 +100,13 @@ SteadyOptions steady_options(const PointArguments& args) {
     return options;
 }
 
+CaseFile read_case_file_warning(const std::string& path, bool strict_geometry) {
+    auto case_file = read_case_file(path, strict_geometry);
+    for (const auto& w : case_file.warnings)
+        std::cerr << "propload: warning: " << w << '\n';
+    return case_file;
+}
+
 PointAxes point_axes(const PointArguments& args, bool ranges_allowed) {
     if (args.pitch_deg.empty() == args.beta75_deg.empty()) {
         throw InputError("give exactly one of --pitch-deg and --beta75-deg");
@@ -101,6 +115,7 @@ PointAxes point_axes(const PointArguments& args, bool ranges_allowed) {
     axes.advance_ratio = values(args.advance_ratio, "J", ranges_allowed, 1.0);
     for (const double J : axes.advance_ratio) {
         if (J < 0.0) throw InputError("--J must not be negative");
+        if (J > max_advance_ratio) throw InputError("--J must not exceed 20");
     }
     axes.pitch_from_beta75 = !args.beta75_deg.empty();
     axes.pitch_rad = axes.pitch_from_beta75

@@ -20,10 +20,11 @@ struct PointArguments {
     std::string azimuth_rule; // empty: the quadrature's own
     bool phase_lag = false;
     bool json = false;
+    bool strict_geometry = false;
 };
 
 // Adds --case --J --pitch-deg --beta75-deg --alpha-deg --beta-deg --tol --quadrature
-// --azimuth-rule --phase-lag --json.
+// --azimuth-rule --phase-lag --json --strict-geometry.
 void add_point_options(boost::program_options::options_description& options, PointArguments& args);
 
 // Parses argv after the command name; prints help and returns false on --help.
@@ -33,6 +34,12 @@ bool parse_command_line(
     const boost::program_options::positional_options_description* positional = nullptr);
 
 SteadyOptions steady_options(const PointArguments& args);
+
+// read_case_file, its warnings (an extended blade table) printed to standard error.
+CaseFile read_case_file_warning(const std::string& path, bool strict_geometry);
+// Adds --strict-geometry.
+void add_strict_geometry_option(boost::program_options::options_description& options,
+                                bool& strict_geometry);
 
 // Values of one operating-point field: a single value or a START:STOP:STEP range (degrees for
 // angles, converted to radians).

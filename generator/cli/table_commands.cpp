@@ -3,7 +3,6 @@
 #include "../io/text_file.hpp"
 #include "../table/grid_spec.hpp"
 #include "../table/jsbsim_export.hpp"
-#include "../table/sha256.hpp"
 #include "../table/table_generator.hpp"
 #include "../table/table_inspector.hpp"
 #include "commands.hpp"
@@ -12,6 +11,7 @@
 #include "propload/runtime.h"
 #include "provenance.hpp"
 #include "rt_binary.hpp"
+#include "sha256.hpp"
 #include "table_file.hpp"
 #include "value_range.hpp"
 #ifdef PROPLOAD_WITH_MPI
@@ -57,7 +57,7 @@ void print_estimate(const char* name, const ErrorEstimate& e) {
 int run_generate(int argc, char** argv) {
     std::string case_path, grid_path, output;
     GenerateSettings settings;
-    bool quiet = false;
+    bool quiet = false, strict_geometry = false;
     po::options_description options("propload generate");
     options.add_options()("case", po::value(&case_path)->required(), "propeller case file (XML)")(
         "grid", po::value(&grid_path)->required(), "grid spec (XML, schemas/grid.xsd)")(
@@ -66,6 +66,7 @@ int run_generate(int argc, char** argv) {
         "resume", po::bool_switch(&settings.resume),
         "compute only the rows missing from an interrupted OUT")("quiet", po::bool_switch(&quiet),
                                                                  "no progress or summary");
+    add_strict_geometry_option(options, strict_geometry);
     if (!parse_command_line(argc, argv, options,
                             "usage: propload generate --case FILE --grid FILE -o OUT.h5 [--threads "
                             "N] [--resume] [--quiet]")) {
@@ -74,7 +75,7 @@ int run_generate(int argc, char** argv) {
     if (settings.threads < 0 || settings.threads > 1024)
         throw InputError("--threads must lie in [0, 1024]");
     settings.progress = !quiet;
-    const auto case_file = read_case_file(case_path);
+    const auto case_file = read_case_file_warning(case_path, strict_geometry);
     const auto grid = read_grid_spec(grid_path);
     TableProvenance p;
     p.program_version = program_version();
@@ -82,10 +83,10 @@ int run_generate(int argc, char** argv) {
     p.case_name = case_file.propeller.name();
     p.case_path = case_path;
     p.case_xml = case_file.xml;
-    p.case_sha256 = sha256_hex(case_file.xml);
+    p.case_sha256 = rt::sha256_hex(case_file.xml);
     p.grid_path = grid_path;
     p.grid_xml = grid.xml;
-    p.grid_sha256 = sha256_hex(grid.xml);
+    p.grid_sha256 = rt::sha256_hex(grid.xml);
     p.options_json = options_json(grid);
     p.blade_angle_075_at_zero_pitch_rad = -case_file.propeller.pitch_for_beta75(0.0);
 
@@ -222,7 +223,7 @@ int run_lookup(int argc, char** argv) {
         return exit_ok;
     }
     const auto axes = point_axes(args, false);
-    const auto case_file = read_case_file(args.case_path);
+    const auto case_file = read_case_file_warning(args.case_path, args.strict_geometry);
     const auto& propeller = case_file.propeller;
     const OperatingPoint op = single_point(propeller, axes);
     propload_rt_table* table = nullptr;

@@ -47,10 +47,11 @@ int run_unsteady(int argc, char** argv) {
     const auto frequencies = parse_value_range(freq_text, "freq");
     for (const double f : frequencies) {
         if (f < 0.0) throw InputError("--freq must not be negative");
+        if (f > max_frequency_ratio) throw InputError("--freq (f/n) must not exceed 100");
     }
     const auto axes = point_axes(args, false);
     const auto steady_opts = steady_options(args);
-    const auto case_file = read_case_file(args.case_path);
+    const auto case_file = read_case_file_warning(args.case_path, args.strict_geometry);
     const auto& propeller = case_file.propeller;
     const OperatingPoint op = single_point(propeller, axes);
     const auto result = unsteady_derivatives(propeller, op, wrt, frequencies, steady_opts);

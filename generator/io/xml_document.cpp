@@ -3,6 +3,7 @@
 #include "input_error.hpp"
 #include "text_file.hpp"
 
+#include <libxml/SAX2.h>
 #include <libxml/parser.h>
 
 #include <charconv>
@@ -10,20 +11,55 @@
 
 namespace propload {
 
+namespace {
+
+// Entity declarations stop the parse: the inputs need none, and a few kilobytes of them can
+// expand to gigabytes (libxml2 substitutes entities in attribute values while it parses).
+struct EntityRefusal {
+    long line = 0; // of the first declaration; 0 when there is none
+};
+
+void refuse_entity(void* context, const xmlChar*, int, const xmlChar*, const xmlChar*, xmlChar*) {
+    auto* parser = static_cast<xmlParserCtxtPtr>(context);
+    auto* refusal = static_cast<EntityRefusal*>(parser->_private);
+    if (refusal->line == 0) refusal->line = xmlSAX2GetLineNumber(context);
+    xmlStopParser(parser);
+}
+
+struct ParserDeleter {
+    void operator()(xmlParserCtxt* c) const { xmlFreeParserCtxt(c); }
+};
+
+} // namespace
+
 XmlDocument::XmlDocument(const std::string& path, const char* root_name, const char* what)
-    : XmlDocument(path, read_text_file(path, what), root_name) {}
+    : XmlDocument(path, read_text_file(path, what), root_name, what) {}
 
 XmlDocument XmlDocument::from_text(const std::string& label, std::string text,
                                    const char* root_name) {
-    return XmlDocument(label, std::move(text), root_name);
+    return XmlDocument(label, std::move(text), root_name, "XML text");
 }
 
-XmlDocument::XmlDocument(std::string label, std::string text, const char* root_name)
+XmlDocument::XmlDocument(std::string label, std::string text, const char* root_name,
+                         const char* what)
     : path_(std::move(label)), text_(std::move(text)) {
-    doc_.reset(xmlReadMemory(text_.data(), static_cast<int>(text_.size()), path_.c_str(), nullptr,
-                             XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
+    const std::unique_ptr<xmlParserCtxt, ParserDeleter> parser(xmlNewParserCtxt());
+    if (!parser) throw InputError(located(path_, 0, "cannot start the XML parser"));
+    EntityRefusal refusal;
+    parser->_private = &refusal;
+    parser->sax->entityDecl = refuse_entity;
+    // No XML_PARSE_NOENT (no substitution into the tree) and no XML_PARSE_HUGE (libxml2's own
+    // limits on depth, text and amplification stay on).
+    doc_.reset(xmlCtxtReadMemory(parser.get(), text_.data(), static_cast<int>(text_.size()),
+                                 path_.c_str(), nullptr,
+                                 XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
+    if (refusal.line > 0) {
+        doc_.reset();
+        throw InputError(located(path_, refusal.line,
+                                 std::string("entity declarations are not allowed in a ") + what));
+    }
     if (!doc_) {
-        const xmlError* error = xmlGetLastError();
+        const xmlError* error = xmlCtxtGetLastError(parser.get());
         std::string message = error && error->message ? error->message : "not well-formed XML";
         while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
             message.pop_back();
@@ -91,7 +127,7 @@ double XmlDocument::number(const xmlNode* node, const char* name) const {
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value)) {
-        fail(node, "<" + name_of(node) + ">: attribute '" + name + "' = '" + text +
+        fail(node, "<" + name_of(node) + ">: attribute '" + name + "' = '" + excerpt(text) +
                        "' is not a finite number");
     }
     return value;

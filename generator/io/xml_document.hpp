@@ -36,7 +36,7 @@ class XmlDocument {
     static long line_of(const xmlNode* node);
 
   private:
-    XmlDocument(std::string label, std::string text, const char* root_name);
+    XmlDocument(std::string label, std::string text, const char* root_name, const char* what);
     struct Deleter {
         void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
     };

@@ -78,7 +78,9 @@ std::size_t CubicSpline::cell(double x) const {
 
 CubicSpline::Sample CubicSpline::value_and_slope(double x) const {
     assert(!x_.empty());
-    if (x_.size() == 1 || !(x > x_.front())) return {y_.front(), 0.0};
+    // NaN compares false with every knot: without this the cell search would run off the end.
+    if (std::isnan(x)) return {x, x};
+    if (x_.size() == 1 || x <= x_.front()) return {y_.front(), 0.0};
     if (x >= x_.back()) return {y_.back(), 0.0};
     return value_and_slope_in_cell(cell(x), x);
 }

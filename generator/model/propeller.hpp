@@ -53,7 +53,10 @@ struct SteadyResult {
     bool integration_converged = true;
     // Of the disk area; only with count_multiple_solutions.
     std::optional<double> multiple_solutions_fraction;
-    bool converged() const { return counts.failed == 0 && integration_converged; }
+    // Never with a value that is not finite.
+    bool converged() const {
+        return counts.failed == 0 && integration_converged && all_finite(coefficients);
+    }
 };
 
 class Propeller {

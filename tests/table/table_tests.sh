@@ -74,6 +74,66 @@ PY
   [[ $rc -eq 2 ]] || { cat out.txt; fail "foreign: exit $rc, expected 2"; }
   grep -q "not a propload table" out.txt || { cat out.txt; fail "foreign: no message"; }
   ;;
+file_size_limit)
+  # A file size limit (ulimit -f, as a full disk): exit 2 with the reason and the file named, no
+  # crash, no half-made file; over a complete table, that table is left as it was.
+  set +e
+  (ulimit -f 64; "$propload" generate --case "$thesis" --grid "$long" -o limited.h5 --quiet) >out.txt 2>&1; rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || { cat out.txt; fail "file size limit: exit $rc, expected 2"; }
+  grep -q "limited.h5: cannot create the table: .*File too large" out.txt || { cat out.txt; fail "file size limit: no clear message"; }
+  [[ ! -e limited.h5 ]] || fail "file size limit: a half-made file is left"
+  "$propload" generate --case "$thesis" --grid "$long" -o complete.h5 --quiet
+  cp complete.h5 before.h5
+  set +e
+  (ulimit -f 16; "$propload" generate --case "$thesis" --grid "$small" -o complete.h5 --quiet) >out.txt 2>&1; rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || { cat out.txt; fail "file size limit over a table: exit $rc, expected 2"; }
+  grep -q "complete.h5 is left as it was" out.txt || { cat out.txt; fail "no word on the table at the output path"; }
+  cmp complete.h5 before.h5 || fail "the complete table was changed by a failed regeneration"
+  [[ ! -e complete.h5.partial ]] || fail "a .partial file is left"
+  "$propload" inspect complete.h5 --check >/dev/null || fail "the complete table no longer passes --check"
+  # A failed export leaves no stale .partial file.
+  set +e
+  (ulimit -f 1; "$propload" export complete.h5 complete.bin) >out.txt 2>&1; rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || { cat out.txt; fail "export past the file size limit: exit $rc, expected 2"; }
+  grep -q "complete.bin: cannot write" out.txt || { cat out.txt; fail "export: no message"; }
+  [[ ! -e complete.bin.partial && ! -e complete.bin ]] || fail "export: a stale file is left"
+  # A successful regeneration replaces it.
+  "$propload" generate --case "$thesis" --grid "$small" -o complete.h5 --quiet
+  "$propload" inspect complete.h5 --json | grep -q '"axis_J_size": 3' || fail "the regenerated table did not replace the old one"
+  ;;
+user_block)
+  # A table behind a user block (h5jam) of a table without a digest (propload 0.1's kind) is read;
+  # a table whose digest block h5jam replaced is refused, since its digest cannot be checked.
+  "$propload" generate --case "$thesis" --grid "$small" -o plain.h5 --quiet
+  $python -c "import h5py; f = h5py.File('plain.h5', 'r+'); del f.attrs['file_digest']"
+  { printf 'a user block of another program\n'; head -c 600 /dev/zero; } >block.txt
+  h5jam -i plain.h5 -u block.txt -o jammed.h5 --clobber >/dev/null
+  head -c 32 jammed.h5 | grep -q "another program" || fail "h5jam wrote no user block"
+  [[ "$(head -c 1028 jammed.h5 | tail -c 4)" == $'\x89HDF' ]] || fail "the HDF5 signature is not at 1024"
+  "$propload" inspect jammed.h5 --check >out.txt 2>&1 || { cat out.txt; fail "a table behind a user block was refused"; }
+  "$propload" lookup --table jammed.h5 --case "$thesis" --J 0.9 --pitch-deg 25 >/dev/null || fail "lookup behind a user block"
+  "$propload" generate --case "$thesis" --grid "$small" -o digest.h5 --quiet
+  h5jam -i digest.h5 -u block.txt -o jammed_digest.h5 --clobber >/dev/null
+  set +e
+  "$propload" inspect jammed_digest.h5 --check >out.txt 2>&1; rc=$?
+  set -e
+  [[ $rc -eq 2 ]] && grep -q "digest" out.txt || { cat out.txt; fail "a table without its digest block passed"; }
+  ;;
+replace_killed)
+  # SIGKILL while regenerating over a complete table: the table at the output path is unharmed.
+  "$propload" generate --case "$thesis" --grid "$small" -o table.h5 --quiet
+  cp table.h5 before.h5
+  "$propload" generate --case "$thesis" --grid "$long" -o table.h5 --threads 2 --quiet &
+  pid=$!
+  sleep 1.0
+  kill -9 "$pid" 2>/dev/null || fail "the run ended before it could be killed: make the grid longer"
+  wait "$pid" 2>/dev/null || true
+  cmp table.h5 before.h5 || fail "a killed regeneration changed the complete table"
+  "$propload" inspect table.h5 --check >/dev/null || fail "the table no longer passes --check"
+  ;;
 mpi)
   # mpirun -np 2 (the MPI build, given as PROPLOAD_MPI_EXECUTABLE) gives the threaded run's datasets.
   mpi_propload=${PROPLOAD_MPI_EXECUTABLE:?}
