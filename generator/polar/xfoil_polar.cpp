@@ -142,9 +142,13 @@ XfoilPolar run_xfoil(const XfoilRequest& request, const std::string& program_ver
     const auto shim = no_fpe_traps_library();
     const std::string preload =
         shim.empty() ? std::string() : "LD_PRELOAD=" + shell_quote(shim.string()) + " ";
-    const std::string command = "cd " + shell_quote(work.string()) + " && env -u DISPLAY " +
-                                preload + "timeout 600 xfoil < input.txt > log.txt 2>&1";
-    const int status = std::system(command.c_str());
+    // Only the end of XFOIL's output is kept (a run that does not converge prints megabytes),
+    // with its exit status as the last line.
+    const std::string command = "cd " + shell_quote(work.string()) + " && (env -u DISPLAY " +
+                                preload +
+                                "timeout 600 xfoil < input.txt; echo \"xfoil exit status $?\") "
+                                "2>&1 | tail -c 8192 > log.txt";
+    std::system(command.c_str());
     const auto polar_path = work / "polar.txt";
     const std::string polar_text = std::filesystem::exists(polar_path)
                                        ? read_text_file(polar_path.string(), "XFOIL polar")
@@ -167,7 +171,7 @@ XfoilPolar run_xfoil(const XfoilRequest& request, const std::string& program_ver
         std::string log;
         if (std::filesystem::exists(work / "log.txt"))
             log = read_text_file((work / "log.txt").string(), "XFOIL log");
-        const auto tail = log.size() > 600 ? log.substr(log.size() - 600) : log;
+        const auto tail = log.size() > 800 ? log.substr(log.size() - 800) : log;
         const bool trapped = log.find("Floating-point exception") != std::string::npos ||
                              log.find("SIGFPE") != std::string::npos;
         const std::string trap_hint =
@@ -177,8 +181,8 @@ XfoilPolar run_xfoil(const XfoilRequest& request, const std::string& program_ver
                 : "";
         throw InputError("xfoil: " + result.airfoil_name + " at Re " + format(request.reynolds) +
                          " converged at " + std::to_string(converged.size()) +
-                         " angle(s) only (exit status " + std::to_string(status) +
-                         "); no polar written." + trap_hint + " End of XFOIL's output:\n" + tail);
+                         " angle(s) only; no polar written." + trap_hint +
+                         " End of XFOIL's output:\n" + tail);
     }
 
     std::sort(requested.begin(), requested.end());

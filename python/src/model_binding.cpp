@@ -57,7 +57,7 @@ py::tuple unsteady(const CaseFile& c, const std::string& wrt, double J, double p
 
 void bind_model(py::module_& m) {
     py::class_<CaseFile>(m, "_Case")
-        .def(py::init(&read_case_file), py::arg("path"))
+        .def(py::init(&read_case_file), py::arg("path"), py::arg("strict_geometry") = false)
         .def_readonly("path", &CaseFile::path)
         .def_property_readonly("name", [](const CaseFile& c) { return c.propeller.name(); })
         .def_property_readonly("blade_count",
