@@ -219,7 +219,8 @@ auto integrate_clenshaw_curtis(F&& f, double tolerance, IntegrationReport& repor
         values = std::move(finer);
         const auto [sum, l1] = weighted(rule);
         const double change = detail::relative_change(previous, sum, scale > 0.0 ? scale : l1);
-        if (error_of(change) <= tolerance) return sum;
+        // Two levels at least: the 9- and 17-node rules can agree by accident.
+        if (error_of(change) <= tolerance && level >= 2) return sum;
         previous = sum;
     }
     return integrate_simpson(f, 0.0, 1.0, tolerance, 0, report);
