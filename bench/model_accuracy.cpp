@@ -8,26 +8,21 @@
 #include "io/case_file.hpp"
 #include "model/stall.hpp"
 #include "model/unsteady.hpp"
+#include "thread_cpu_time.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <random>
 #include <string>
 #include <thread>
 #include <vector>
 
 using namespace propload;
+using propload::bench::thread_cpu_seconds;
 
 namespace {
-
-double thread_cpu_seconds() {
-    timespec t;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 constexpr double deg = 3.14159265358979323846 / 180.0;
 const double tolerances[] = {1e-3, 1e-4, 1e-5};

@@ -8,10 +8,10 @@
 #include "propload/runtime.h"
 #include "table/grid_spec.hpp"
 #include "table/table_generator.hpp"
+#include "thread_cpu_time.hpp"
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -23,7 +23,7 @@
 #include <vector>
 
 using namespace propload;
-using Clock = std::chrono::steady_clock;
+using propload::bench::thread_cpu_seconds;
 
 namespace {
 
@@ -32,14 +32,15 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
-// Median over repetitions of (time of one call of f) / per, in seconds, after one warm-up call.
+// Median over repetitions of (thread CPU time of one call of f) / per, in seconds, after one
+// warm-up call.
 double time_median(int repetitions, double per, const std::function<void()>& f) {
     f();
     std::vector<double> t;
     for (int r = 0; r < repetitions; ++r) {
-        const auto start = Clock::now();
+        const double start = thread_cpu_seconds();
         f();
-        t.push_back(std::chrono::duration<double>(Clock::now() - start).count() / per);
+        t.push_back((thread_cpu_seconds() - start) / per);
     }
     return median(t);
 }
