@@ -16,7 +16,7 @@ namespace {
 // 16-byte header (index u16, reference count u16, 4 reserved, size u64) and data padded to 8.
 constexpr char signature[4] = {'G', 'C', 'O', 'L'};
 constexpr std::uint64_t header_bytes = 16, object_header_bytes = 16;
-constexpr std::uint64_t max_collection_bytes = std::uint64_t{1} << 30;
+constexpr std::uint64_t max_collection_bytes = std::uint64_t{64} << 20; // propload writes < 17 MiB
 
 std::uint64_t little_endian(const unsigned char* p, int bytes) {
     std::uint64_t v = 0;
