@@ -25,19 +25,23 @@ std::uint64_t little_endian(const unsigned char* p, int bytes) {
     return v;
 }
 
-// The walk HDF5's H5HG__cache_heap_deserialize makes: true when it ends.
-bool walk_ends(const std::vector<unsigned char>& c) {
+// The walk HDF5's H5HG__cache_heap_deserialize makes, which checks neither that it advances nor
+// that an object lies inside its collection (H5HG_read then copies from beyond it): the reason
+// the walk would go wrong, or empty.
+std::string walk_problem(const std::vector<unsigned char>& c) {
     const std::uint64_t size = c.size();
     std::uint64_t p = header_bytes;
     while (p < size) {
-        if (p + object_header_bytes > size) return true; // the rest is free space
+        if (p + object_header_bytes > size) return ""; // the rest is free space
         const std::uint64_t index = little_endian(&c[p], 2), object = little_endian(&c[p + 8], 8);
+        if (index > 0 && object > size - p - object_header_bytes)
+            return "an object larger than its collection";
         const std::uint64_t need = index > 0 ? object_header_bytes + (object + 7) / 8 * 8 : object;
-        if (need == 0) return false;
-        if (need >= size - p) return true;
+        if (need == 0) return "an object of size 0";
+        if (need >= size - p) return "";
         p += need;
     }
-    return true;
+    return "";
 }
 
 } // namespace
@@ -70,9 +74,9 @@ std::string global_heap_problem(const std::string& path) {
             if (!collection_in.read(reinterpret_cast<char*>(c.data()),
                                     static_cast<std::streamsize>(bytes)))
                 continue; // truncated: HDF5 reports that itself
-            if (!walk_ends(c))
-                return "damaged global heap at byte " + std::to_string(offset + i) +
-                       " (an object of size 0)";
+            if (const auto problem = walk_problem(c); !problem.empty())
+                return "damaged global heap at byte " + std::to_string(offset + i) + " (" +
+                       problem + ")";
         }
         if (!in) break;
         kept = sizeof signature - 1; // a signature across the boundary is found next time
