@@ -68,14 +68,19 @@ with h5py.File(out, "r+") as f:
         f.move("/unsteady/d_alpha", "/unsteady/d_alphb")
     elif defect == "missing_unsteady_group":
         f.move("/unsteady", "/unstebdy")
-    elif defect != "heap_zero_object":
+    elif defect not in ("heap_zero_object", "heap_object_too_large"):
         sys.exit("unknown defect " + defect)
 
-if defect == "heap_zero_object":  # found by fuzzing: HDF5 1.10 walked this heap forever
+if defect.startswith("heap_"):  # found by fuzzing: HDF5 1.10 walked forever, or read beyond
     data = bytearray(open(out, "rb").read())
     heap = data.find(b"GCOL\x01")
     assert heap > 0, "no global heap collection"
-    data[heap + 16:heap + 32] = bytes(16)  # the first object: index 0 (free space), size 0
+    first = heap + 16  # the first object's header: index u16, references u16, 4 reserved, size
+    assert int.from_bytes(data[first:first + 2], "little") > 0, "the first object is free space"
+    if defect == "heap_zero_object":
+        data[first:first + 16] = bytes(16)  # index 0 (free space), size 0
+    else:
+        data[first + 8:first + 16] = (1 << 31).to_bytes(8, "little")  # 2 GiB in a small heap
     open(out, "wb").write(bytes(data))
 
 # The digest block (schemas/table-v1.md): "propload-sha256 ", the SHA-256 of every byte after
