@@ -115,6 +115,17 @@ user_block)
   [[ "$(head -c 1028 jammed.h5 | tail -c 4)" == $'\x89HDF' ]] || fail "the HDF5 signature is not at 1024"
   "$propload" inspect jammed.h5 --check >out.txt 2>&1 || { cat out.txt; fail "a table behind a user block was refused"; }
   "$propload" lookup --table jammed.h5 --case "$thesis" --J 0.9 --pitch-deg 25 >/dev/null || fail "lookup behind a user block"
+  # A table as propload 0.1 wrote it (no user block, no digest), copied object by object.
+  $python - <<'PY'
+import h5py
+with h5py.File('plain.h5', 'r') as f, h5py.File('old.h5', 'w') as g:
+    for name in f:
+        f.copy(name, g)
+    for key, value in f.attrs.items():
+        g.attrs[key] = value
+PY
+  [[ "$(head -c 4 old.h5)" == $'\x89HDF' ]] || fail "the copy has a user block"
+  "$propload" inspect old.h5 --check >out.txt 2>&1 || { cat out.txt; fail "a table of propload 0.1 was refused"; }
   "$propload" generate --case "$thesis" --grid "$small" -o digest.h5 --quiet
   h5jam -i digest.h5 -u block.txt -o jammed_digest.h5 --clobber >/dev/null
   set +e
