@@ -1,5 +1,6 @@
 // propload: steady and unsteady propeller loads from the command line.
 #include "../io/input_error.hpp"
+#include "../table/table_writer.hpp"
 #include "commands.hpp"
 
 #include <csignal>
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     // Past a file size limit (ulimit -f) a write then fails with EFBIG, which the writers report,
     // instead of the process being killed without a message.
     std::signal(SIGXFSZ, SIG_IGN);
+    propload::without_hdf5_exit_handler();
     if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
         print_usage();
         return argc < 2 ? propload::exit_bad_input : propload::exit_ok;

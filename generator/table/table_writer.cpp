@@ -228,15 +228,10 @@ void create_dataset(hid_t file, const char* name, hid_t type, int rank, const hs
 
 } // namespace
 
-namespace {
-// A file whose writes failed (full disk, ulimit -f) cannot be closed, and HDF5's exit handler
-// then crashes closing it again: the writer closes every file it opens itself, so the handler is
-// not registered. Effective only before HDF5's first call, as in propload generate.
 void without_hdf5_exit_handler() {
     static const bool once = (H5dont_atexit(), true);
     (void)once;
 }
-} // namespace
 
 TableWriter TableWriter::create(const std::string& path, const GridSpec& grid,
                                 const TableProvenance& p, const Parallel* parallel) {

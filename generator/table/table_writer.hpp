@@ -73,4 +73,10 @@ class TableWriter {
 
 std::size_t row_count(const GridSpec& grid);
 
+// A file whose writes failed (full disk, ulimit -f) or whose structures are damaged cannot be
+// closed, and HDF5's exit handler then crashes or reports an "infinite loop closing library"
+// closing it again. propload closes every file it opens itself, so the handler is not
+// registered. Effective only before HDF5's first call: the CLI calls it first.
+void without_hdf5_exit_handler();
+
 } // namespace propload
