@@ -13,9 +13,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const auto grid = propload::read_grid_spec(file.path());
         const std::size_t rows =
             grid.advance_ratio.size() * grid.pitch_rad.size() * grid.alpha_rad.size();
-        if (rows == 0 || rows * grid.beta_rad.size() > propload::rt::max_table_points ||
-            rows * grid.freq.size() > propload::rt::max_table_points)
-            std::abort(); // an accepted grid beyond the limits
+        const std::size_t steady = grid.steady ? rows * grid.beta_rad.size() : 0,
+                          unsteady = grid.unsteady ? rows * grid.freq.size() : 0;
+        if (rows == 0 || steady > propload::rt::max_table_points ||
+            unsteady > propload::rt::max_table_points || (grid.steady && steady == 0) ||
+            (grid.unsteady && unsteady == 0))
+            std::abort(); // an accepted grid beyond the limits, or with an empty table
     } catch (const propload::InputError&) {
     }
     return 0;
