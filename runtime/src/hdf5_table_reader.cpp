@@ -79,6 +79,16 @@ std::string storage_problem(hid_t dataset) {
     const H5D_layout_t layout = H5Pget_layout(dcpl.id);
     if (layout != H5D_CONTIGUOUS && layout != H5D_CHUNKED && layout != H5D_COMPACT)
         return "virtual or unknown storage layout";
+    // Unchunked data must fill their storage exactly: HDF5 1.10 reads past a shorter one (found
+    // by fuzzing).
+    if (layout != H5D_CHUNKED) {
+        Handle space{H5Dget_space(dataset), H5Sclose};
+        Handle type{H5Dget_type(dataset), H5Tclose};
+        const hssize_t points = H5Sget_simple_extent_npoints(space.id);
+        if (points < 0 || type.id < 0 ||
+            H5Dget_storage_size(dataset) != static_cast<hsize_t>(points) * H5Tget_size(type.id))
+            return "its storage does not hold its shape";
+    }
     return "";
 }
 

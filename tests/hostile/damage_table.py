@@ -6,6 +6,7 @@ tests expect propload to refuse the result with exit 2 and a message (hostile_ta
 copy gets a fresh digest in its user block (as a hostile writer would give it), so that the
 check that refuses it is the one the defect is about, not the digest."""
 import hashlib
+import os
 import shutil
 import sys
 
@@ -13,6 +14,10 @@ import h5py
 import numpy as np
 
 good, out, defect = sys.argv[1:4]
+if defect == "short_axis_storage":
+    # Found by fuzz_hdf5_table (tests/data/fuzz_short_axis_storage.h5): the contiguous storage
+    # of /axes/alpha is shorter than its shape, and HDF5 1.10 read past its buffer.
+    good = os.path.join(os.path.dirname(__file__), "..", "data", "fuzz_short_axis_storage.h5")
 shutil.copyfile(good, out)
 
 
@@ -68,7 +73,7 @@ with h5py.File(out, "r+") as f:
         f.move("/unsteady/d_alpha", "/unsteady/d_alphb")
     elif defect == "missing_unsteady_group":
         f.move("/unsteady", "/unstebdy")
-    elif defect not in ("heap_zero_object", "heap_object_too_large"):
+    elif defect not in ("heap_zero_object", "heap_object_too_large", "short_axis_storage"):
         sys.exit("unknown defect " + defect)
 
 if defect.startswith("heap_"):  # found by fuzzing: HDF5 1.10 walked forever, or read beyond
