@@ -14,7 +14,7 @@ target_include_directories(propload_rt_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CUR
 target_link_libraries(propload_rt_core PRIVATE propload_warnings)
 
 add_library(propload_rt_hdf5_loader OBJECT src/hdf5_table_reader.cpp src/hdf5_attributes.cpp
-                                           src/hdf5_global_heap.cpp)
+                                           src/hdf5_global_heap.cpp src/hdf5_storage.cpp)
 set_target_properties(propload_rt_hdf5_loader PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(propload_rt_hdf5_loader PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(propload_rt_hdf5_loader PRIVATE ${HDF5_C_DEFINITIONS} ${HDF5_DEFINITIONS})

@@ -3,6 +3,7 @@
 #include "../io/input_error.hpp"
 #include "hdf5_attributes.hpp"
 #include "hdf5_global_heap.hpp"
+#include "hdf5_storage.hpp"
 #include "table_file.hpp"
 #include "table_format_v1.hpp"
 #include "table_limits.hpp"
@@ -48,7 +49,8 @@ TableSummary summarise_table(const std::string& path) {
         TableSummary::Axis axis{
             v1::axis_names[a], rt::read_string_attribute(d, "units").value_or(""), {}};
         const hssize_t n = H5Sget_simple_extent_npoints(space);
-        if (n > 0 && static_cast<std::size_t>(n) <= rt::max_axis_points) { // else shown empty
+        if (n > 0 && static_cast<std::size_t>(n) <= rt::max_axis_points &&
+            rt::storage_problem(d).empty()) { // else shown empty
             axis.values.resize(static_cast<std::size_t>(n));
             if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, axis.values.data()) <
                 0)
@@ -80,7 +82,8 @@ TableSummary summarise_table(const std::string& path) {
             const hid_t space = H5Dget_space(st);
             const hssize_t n = H5Sget_simple_extent_npoints(space);
             std::vector<unsigned char> v;
-            if (n > 0 && static_cast<std::size_t>(n) <= rt::max_table_points)
+            if (n > 0 && static_cast<std::size_t>(n) <= rt::max_table_points &&
+                rt::storage_problem(st).empty())
                 v.resize(static_cast<std::size_t>(n));
             if (!v.empty() &&
                 H5Dread(st, H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0) {

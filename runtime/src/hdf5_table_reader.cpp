@@ -4,6 +4,7 @@
 // that disagree with the axes, datasets missing that the options say the file holds.
 #include "hdf5_attributes.hpp"
 #include "hdf5_global_heap.hpp"
+#include "hdf5_storage.hpp"
 #include "table_file.hpp"
 #include "table_format_v1.hpp"
 #include "table_limits.hpp"
@@ -69,27 +70,6 @@ std::string element_problem(hid_t dataset, Element expected) {
         return "";
     }
     return "unknown element type";
-}
-
-// Storage in this file only: no external files, no virtual datasets.
-std::string storage_problem(hid_t dataset) {
-    Handle dcpl{H5Dget_create_plist(dataset), H5Pclose};
-    if (dcpl.id < 0) return "cannot read its storage properties";
-    if (H5Pget_external_count(dcpl.id) != 0) return "data held in an external file are refused";
-    const H5D_layout_t layout = H5Pget_layout(dcpl.id);
-    if (layout != H5D_CONTIGUOUS && layout != H5D_CHUNKED && layout != H5D_COMPACT)
-        return "virtual or unknown storage layout";
-    // Unchunked data must fill their storage exactly: HDF5 1.10 reads past a shorter one (found
-    // by fuzzing).
-    if (layout != H5D_CHUNKED) {
-        Handle space{H5Dget_space(dataset), H5Sclose};
-        Handle type{H5Dget_type(dataset), H5Tclose};
-        const hssize_t points = H5Sget_simple_extent_npoints(space.id);
-        if (points < 0 || type.id < 0 ||
-            H5Dget_storage_size(dataset) != static_cast<hsize_t>(points) * H5Tget_size(type.id))
-            return "its storage does not hold its shape";
-    }
-    return "";
 }
 
 // Opens a dataset and checks its element type, storage and rank; dims receives its shape.
