@@ -141,6 +141,7 @@ propload_hostile_table(missing_d_alpha "missing dataset /unsteady/d_alpha")
 propload_hostile_table(missing_unsteady_group "missing dataset /unsteady/d_alpha")
 propload_hostile_table(heap_zero_object "damaged global heap at byte [0-9]+ .an object of size 0.")
 propload_hostile_table(heap_object_too_large "damaged global heap at byte [0-9]+ .an object larger than its collection.")
+propload_hostile_table(heap_free_space_too_large "damaged global heap at byte [0-9]+ .an object larger than its collection.")
 propload_hostile_table(short_axis_storage "/axes/alpha: its storage does not hold its shape")
 set_tests_properties(hostile_table_heap_zero_object PROPERTIES TIMEOUT 120) # the defect was a hang
 

@@ -34,7 +34,8 @@ std::string walk_problem(const std::vector<unsigned char>& c) {
     while (p < size) {
         if (p + object_header_bytes > size) return ""; // the rest is free space
         const std::uint64_t index = little_endian(&c[p], 2), object = little_endian(&c[p + 8], 8);
-        if (index > 0 && object > size - p - object_header_bytes)
+        // Free space (index 0) counts its header in its size; any other object does not.
+        if (object > size - p - (index > 0 ? object_header_bytes : 0))
             return "an object larger than its collection";
         const std::uint64_t need = index > 0 ? object_header_bytes + (object + 7) / 8 * 8 : object;
         if (need == 0) return "an object of size 0";

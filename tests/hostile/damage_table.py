@@ -73,7 +73,8 @@ with h5py.File(out, "r+") as f:
         f.move("/unsteady/d_alpha", "/unsteady/d_alphb")
     elif defect == "missing_unsteady_group":
         f.move("/unsteady", "/unstebdy")
-    elif defect not in ("heap_zero_object", "heap_object_too_large", "short_axis_storage"):
+    elif defect not in ("heap_zero_object", "heap_object_too_large", "heap_free_space_too_large",
+                        "short_axis_storage"):
         sys.exit("unknown defect " + defect)
 
 if defect.startswith("heap_"):  # found by fuzzing: HDF5 1.10 walked forever, or read beyond
@@ -84,8 +85,14 @@ if defect.startswith("heap_"):  # found by fuzzing: HDF5 1.10 walked forever, or
     assert int.from_bytes(data[first:first + 2], "little") > 0, "the first object is free space"
     if defect == "heap_zero_object":
         data[first:first + 16] = bytes(16)  # index 0 (free space), size 0
-    else:
+    elif defect == "heap_object_too_large":
         data[first + 8:first + 16] = (1 << 31).to_bytes(8, "little")  # 2 GiB in a small heap
+    else:  # the free-space object (index 0), found by walking the objects, made 32 TiB
+        size, p = int.from_bytes(data[heap + 8:heap + 16], "little"), 16
+        while int.from_bytes(data[heap + p:heap + p + 2], "little") != 0:
+            p += 16 + (int.from_bytes(data[heap + p + 8:heap + p + 16], "little") + 7) // 8 * 8
+            assert p + 16 <= size, "no free space in the collection"
+        data[heap + p + 8:heap + p + 16] = (1 << 45).to_bytes(8, "little")
     open(out, "wb").write(bytes(data))
 
 # The digest block (schemas/table-v1.md): "propload-sha256 ", the SHA-256 of every byte after
