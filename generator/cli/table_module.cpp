@@ -2,6 +2,7 @@
 // loads only when one of them runs: they need HDF5, whose ~35 shared libraries would otherwise
 // cost every propload process (eval, unsteady, polar) several milliseconds of start-up.
 #include "table_module.hpp"
+#include "../table/table_writer.hpp"
 #include "commands.hpp"
 #include "guarded_run.hpp"
 
@@ -9,6 +10,7 @@
 
 extern "C" int propload_run_table_command(const char* command, int argc, char** argv) {
     using namespace propload;
+    without_hdf5_exit_handler(); // before any other HDF5 call (table_writer.hpp)
     const struct {
         const char* name;
         CommandFunction run;

@@ -6,6 +6,7 @@ tests expect propload to refuse the result with exit 2 and a message (hostile_ta
 copy gets a fresh digest in its user block (as a hostile writer would give it), so that the
 check that refuses it is the one the defect is about, not the digest."""
 import hashlib
+import os
 import shutil
 import sys
 
@@ -13,6 +14,10 @@ import h5py
 import numpy as np
 
 good, out, defect = sys.argv[1:4]
+if defect == "short_axis_storage":
+    # Found by fuzz_hdf5_table (tests/data/fuzz_short_axis_storage.h5): the contiguous storage
+    # of /axes/alpha is shorter than its shape, and HDF5 1.10 read past its buffer.
+    good = os.path.join(os.path.dirname(__file__), "..", "data", "fuzz_short_axis_storage.h5")
 shutil.copyfile(good, out)
 
 
@@ -68,14 +73,26 @@ with h5py.File(out, "r+") as f:
         f.move("/unsteady/d_alpha", "/unsteady/d_alphb")
     elif defect == "missing_unsteady_group":
         f.move("/unsteady", "/unstebdy")
-    elif defect != "heap_zero_object":
+    elif defect not in ("heap_zero_object", "heap_object_too_large", "heap_free_space_too_large",
+                        "short_axis_storage"):
         sys.exit("unknown defect " + defect)
 
-if defect == "heap_zero_object":  # found by fuzzing: HDF5 1.10 walked this heap forever
+if defect.startswith("heap_"):  # found by fuzzing: HDF5 1.10 walked forever, or read beyond
     data = bytearray(open(out, "rb").read())
     heap = data.find(b"GCOL\x01")
     assert heap > 0, "no global heap collection"
-    data[heap + 16:heap + 32] = bytes(16)  # the first object: index 0 (free space), size 0
+    first = heap + 16  # the first object's header: index u16, references u16, 4 reserved, size
+    assert int.from_bytes(data[first:first + 2], "little") > 0, "the first object is free space"
+    if defect == "heap_zero_object":
+        data[first:first + 16] = bytes(16)  # index 0 (free space), size 0
+    elif defect == "heap_object_too_large":
+        data[first + 8:first + 16] = (1 << 31).to_bytes(8, "little")  # 2 GiB in a small heap
+    else:  # the free-space object (index 0), found by walking the objects, made 32 TiB
+        size, p = int.from_bytes(data[heap + 8:heap + 16], "little"), 16
+        while int.from_bytes(data[heap + p:heap + p + 2], "little") != 0:
+            p += 16 + (int.from_bytes(data[heap + p + 8:heap + p + 16], "little") + 7) // 8 * 8
+            assert p + 16 <= size, "no free space in the collection"
+        data[heap + p + 8:heap + p + 16] = (1 << 45).to_bytes(8, "little")
     open(out, "wb").write(bytes(data))
 
 # The digest block (schemas/table-v1.md): "propload-sha256 ", the SHA-256 of every byte after
