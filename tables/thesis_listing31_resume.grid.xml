@@ -5,5 +5,5 @@
   <Axis name="pitch_deg"><Values>20 25 30</Values></Axis>
   <Axis name="alpha_deg"><Values>0 5 10 15</Values></Axis>
   <Axis name="beta_deg"><Values>0 5</Values></Axis>
-  <Options tolerance="1e-5" tables="steady"/>
+  <Options tolerance="1e-6" tables="steady"/>
 </TableGrid>
