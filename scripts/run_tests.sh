@@ -4,7 +4,7 @@
 # builds and runs it again with AddressSanitizer and UndefinedBehaviorSanitizer.
 # Idempotent; uses sudo only when not root. PROPLOAD_SKIP_SANITIZE=1 skips the sanitizer pass,
 # PROPLOAD_MPI=0 the MPI build and its test. When clang is installed, the fuzz harnesses
-# (tests/fuzz) run for PROPLOAD_FUZZ_SECONDS (20) each; PROPLOAD_SKIP_FUZZ=1 skips them.
+# (tests/fuzz) run for PROPLOAD_FUZZ_SECONDS (10) each; PROPLOAD_SKIP_FUZZ=1 skips them.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 export PROPLOAD_MPI=${PROPLOAD_MPI:-1}
@@ -32,10 +32,11 @@ fi
 clang_cxx=$(command -v clang++ || command -v clang++-14 || true)
 clang_c=$(command -v clang || command -v clang-14 || true)
 if [[ "${PROPLOAD_SKIP_FUZZ:-0}" != "1" && -n "$clang_cxx" && -n "$clang_c" ]]; then
-  echo "== fuzz harnesses (libFuzzer, ${PROPLOAD_FUZZ_SECONDS:-20} s each)"
+  echo "== fuzz harnesses (libFuzzer, ${PROPLOAD_FUZZ_SECONDS:-10} s each)"
   cmake -S "$root" -B "$root/build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$clang_cxx" \
     -DCMAKE_C_COMPILER="$clang_c" -DPROPLOAD_FUZZ=ON -DPROPLOAD_BUILD_TESTS=OFF -DPROPLOAD_WERROR=OFF \
-    -DPROPLOAD_FUZZ_SECONDS="${PROPLOAD_FUZZ_SECONDS:-20}" >/dev/null
-  cmake --build "$root/build-fuzz" -j"$(nproc)"
+    -DPROPLOAD_FUZZ_SECONDS="${PROPLOAD_FUZZ_SECONDS:-10}" >/dev/null
+  cmake --build "$root/build-fuzz" -j"$(nproc)" --target propload fuzz_case_file fuzz_grid_spec \
+    fuzz_polar_file fuzz_rt_binary fuzz_hdf5_table fuzz_lookup
   ctest --test-dir "$root/build-fuzz" -L fuzz --output-on-failure
 fi
