@@ -63,7 +63,7 @@ std::string normalised_coordinates(const std::string& path, std::string& name) {
 // companion library. Empty when none is found; xfoil then runs with its traps, which works on
 // CPUs without AVX-512.
 std::filesystem::path no_fpe_traps_library() {
-    if (const char* given = std::getenv("PROPLOAD_XFOIL_SHIM")) return given;
+    if (const char* given = std::getenv("PROPLOAD_XFOIL_SHIM"); given && *given) return given;
     return companion_library(PROPLOAD_XFOIL_SHIM_NAME);
 }
 
