@@ -27,7 +27,7 @@ resume)
   rm -f killed.h5
   "$propload" generate --case "$thesis" --grid "$long" -o killed.h5 --threads 2 --quiet &
   pid=$!
-  sleep 0.5
+  sleep 0.3
   kill -9 "$pid" 2>/dev/null || fail "the run ended before it could be killed: make the grid longer"
   wait "$pid" 2>/dev/null || true
   if "$propload" inspect killed.h5 --check >check.txt 2>&1; then fail "an interrupted table passed --check"; fi
@@ -139,7 +139,7 @@ replace_killed)
   cp table.h5 before.h5
   "$propload" generate --case "$thesis" --grid "$long" -o table.h5 --threads 2 --quiet &
   pid=$!
-  sleep 0.5
+  sleep 0.3
   kill -9 "$pid" 2>/dev/null || fail "the run ended before it could be killed: make the grid longer"
   wait "$pid" 2>/dev/null || true
   cmp table.h5 before.h5 || fail "a killed regeneration changed the complete table"
