@@ -24,16 +24,6 @@ LoadVector<double> elemental_loads(const SectionGeometry& g, const SectionEquati
     return {dct, dcq / x * s, -dcq / x * c, -dcq, dct * x * s, -dct * x * c};
 }
 
-void count(SolveCounts& counts, SectionStatus status) {
-    ++counts.sections;
-    if (status == SectionStatus::newton)
-        ++counts.newton;
-    else if (status == SectionStatus::fallback)
-        ++counts.fallback;
-    else if (status == SectionStatus::failed)
-        ++counts.failed;
-}
-
 bool axisymmetric(const OperatingPoint& op) {
     return op.alpha_rad == 0.0 && op.beta_rad == 0.0;
 }
@@ -91,7 +81,7 @@ SteadyResult Propeller::steady(const OperatingPoint& op, const SteadyOptions& op
                               std::initializer_list<double> azimuths) {
         const auto solution =
             solve_section(g, airfoil, inflow(op, g.radius_ratio, *azimuths.begin()));
-        count(result.counts, solution.status);
+        result.counts.add(solution.status);
         const double lag = need_lag ? phase_lag_rad(g, solution.equations) : 0.0;
         LoadVector<double> sum{};
         for (const double gamma : azimuths) {

@@ -42,8 +42,18 @@ struct SectionRecord {
 struct SolveCounts {
     long sections = 0; // section solves
     long newton = 0;   // solved by Newton inside the bracket
-    long fallback = 0; // solved by the bracketed one-unknown search
+    long fallback = 0; // bisection steps were needed inside the bracket
     long failed = 0;   // no valid solution
+
+    void add(SectionStatus status) {
+        ++sections;
+        if (status == SectionStatus::newton)
+            ++newton;
+        else if (status == SectionStatus::fallback)
+            ++fallback;
+        else if (status == SectionStatus::failed)
+            ++failed;
+    }
 };
 
 struct SteadyResult {

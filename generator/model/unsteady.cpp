@@ -111,9 +111,7 @@ UnsteadyResult unsteady_derivatives(const Propeller& propeller, const OperatingP
     const auto solve = [&](const SectionGeometry& g, const AirfoilSet::AtRadius& airfoil,
                            double gamma) {
         auto solution = solve_section(g, airfoil, Propeller::inflow(op, g.radius_ratio, gamma));
-        ++result.counts.sections;
-        if (solution.status == SectionStatus::fallback) ++result.counts.fallback;
-        if (solution.status == SectionStatus::failed) ++result.counts.failed;
+        result.counts.add(solution.status);
         return solution;
     };
     const auto ring_integral = [&](double x, const IntegrationSettings& ring_settings,
@@ -129,7 +127,9 @@ UnsteadyResult unsteady_derivatives(const Propeller& propeller, const OperatingP
         const double anchor = fixed_nodes ? 0.0 : gamma_c;
         const auto pair = [&](double delta) {
             const double plus = anchor + delta, minus = anchor - delta;
-            const auto at_plus = shared ? *shared : linearise(g, solve(g, airfoil, plus));
+            std::vector<SectionLinearisation> solved_here;
+            if (!shared) solved_here = linearise(g, solve(g, airfoil, plus));
+            const auto& at_plus = shared ? *shared : solved_here;
             if (delta == 0.0 || delta == pi) // the pair is one azimuth, counted twice
                 return 2.0 * derivatives_at(at_plus, {plus});
             if (fixed_nodes && !shared)
