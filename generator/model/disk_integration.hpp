@@ -13,10 +13,11 @@
 //   solution branch, deep stall), so that only such rings are refined locally;
 // - or adaptive Simpson throughout (the thesis's eqs. 3.10-3.11 with r and gamma exchanged).
 //
-// Error control per component j (Algorithm 2 checks each component): the estimated error of a
-// component is compared with tol * |f_j|_1, |f_j|_1 the integral of |f_j|; the tolerance is thus
-// relative to each component's own magnitude, and a component that is zero by symmetry cannot
-// force endless refinement.
+// Error control: adaptive Simpson (Algorithm 2) checks each component j against tol * |f_j|_1,
+// |f_j|_1 the integral of |f_j|, so that the tolerance is relative to each component's own
+// magnitude and a component that is zero by symmetry cannot force endless refinement. The
+// Clenshaw-Curtis path holds every component within tol * S, S the largest component of the disk
+// integral (disk_scale, integrate_over_radius).
 #include "clenshaw_curtis.hpp"
 #include "load_vector.hpp"
 
@@ -36,8 +37,13 @@ struct IntegrationSettings {
     double tolerance = 1e-5;
     RadialRule radial_rule = RadialRule::clenshaw_curtis;
     AzimuthRule azimuth_rule = AzimuthRule::periodic_trapezoid;
-    int fixed_radial_panels = 0;  // > 0: composite Simpson with this many panels, no adaptation
-    int fixed_azimuth_points = 0; // > 0: trapezoid with this many points (rounded up to even)
+    int fixed_radial_panels = 0; // > 0: composite Simpson with this many panels, no adaptation
+    // > 0: trapezoid with this many points (rounded up to even) at gamma = 2 pi k / N, the same
+    // nodes whatever the flow direction (for finite differences across operating points).
+    int fixed_azimuth_points = 0;
+    // The pilot pass of integrate_over_radius: each ring's first trapezoid level only (8
+    // azimuths about the cross-flow azimuth), no adaptation.
+    bool first_azimuth_level_only = false;
 };
 
 struct IntegrationReport {
@@ -237,10 +243,9 @@ template <class Pair>
 auto integrate_ring(Pair&& pair, const IntegrationSettings& settings, IntegrationReport& report,
                     double scale = 0.0) {
     constexpr double pi = std::numbers::pi;
-    if (settings.azimuth_rule == AzimuthRule::adaptive_simpson &&
-        settings.fixed_azimuth_points == 0) {
+    const bool fixed = settings.fixed_azimuth_points > 0 || settings.first_azimuth_level_only;
+    if (settings.azimuth_rule == AzimuthRule::adaptive_simpson && !fixed)
         return integrate_simpson(pair, 0.0, pi, settings.tolerance, 0, report);
-    }
     int n = settings.fixed_azimuth_points > 0 ? (settings.fixed_azimuth_points + 1) / 2
                                               : detail::first_folded_intervals;
     const auto first = pair(0.0), last = pair(pi);
@@ -251,7 +256,7 @@ auto integrate_ring(Pair&& pair, const IntegrationSettings& settings, Integratio
         sum = sum + v;
         abs_sum = abs_sum + magnitude(v);
     }
-    if (settings.fixed_azimuth_points > 0) return (pi / n) * sum;
+    if (fixed) return (pi / n) * sum;
     detail::DoublingErrorEstimate error_of;
     while (true) {
         auto added = zero_like(sum);
@@ -310,7 +315,7 @@ auto integrate_over_radius(RingIntegral&& ring_integral, double x_hub,
         return integrate_clenshaw_curtis(over_t, settings.tolerance, report);
     } else {
         IntegrationSettings pilot_settings = settings;
-        pilot_settings.fixed_azimuth_points = 8;
+        pilot_settings.first_azimuth_level_only = true;
         const auto& pilot = clenshaw_curtis_rule(0);
         using Vec = std::decay_t<decltype(ring_at(0.0, settings, 0.0))>;
         std::optional<Vec> integral;
