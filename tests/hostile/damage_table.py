@@ -87,12 +87,23 @@ if defect.startswith("heap_"):  # found by fuzzing: HDF5 1.10 walked forever, or
         data[first:first + 16] = bytes(16)  # index 0 (free space), size 0
     elif defect == "heap_object_too_large":
         data[first + 8:first + 16] = (1 << 31).to_bytes(8, "little")  # 2 GiB in a small heap
-    else:  # the free-space object (index 0), found by walking the objects, made 32 TiB
-        size, p = int.from_bytes(data[heap + 8:heap + 16], "little"), 16
-        while int.from_bytes(data[heap + p:heap + p + 2], "little") != 0:
-            p += 16 + (int.from_bytes(data[heap + p + 8:heap + p + 16], "little") + 7) // 8 * 8
-            assert p + 16 <= size, "no free space in the collection"
-        data[heap + p + 8:heap + p + 16] = (1 << 45).to_bytes(8, "little")
+    else:  # a free-space object (index 0), found by walking the objects, made 32 TiB; the first
+        # collection can be exactly full (its strings hold the checkout's paths), then a later
+        # one has the free space
+        def free_space_object(collection):
+            size, p = int.from_bytes(data[collection + 8:collection + 16], "little"), 16
+            while p + 16 <= size:
+                if int.from_bytes(data[collection + p:collection + p + 2], "little") == 0:
+                    return collection + p
+                p += 16 + (int.from_bytes(data[collection + p + 8:collection + p + 16],
+                                          "little") + 7) // 8 * 8
+            return None
+        collection, free = heap, None
+        while collection > 0 and free is None:
+            free = free_space_object(collection)
+            collection = data.find(b"GCOL\x01", collection + 1)
+        assert free is not None, "no free space in any global heap collection"
+        data[free + 8:free + 16] = (1 << 45).to_bytes(8, "little")
     open(out, "wb").write(bytes(data))
 
 # The digest block (schemas/table-v1.md): "propload-sha256 ", the SHA-256 of every byte after
