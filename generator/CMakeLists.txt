@@ -49,6 +49,11 @@ set_target_properties(propload_model propload_io PROPERTIES POSITION_INDEPENDENT
 add_library(propload_table STATIC
   table/grid_spec.cpp
   table/table_writer.cpp
+  table/hdf5_write.cpp
+  table/cross_flow_tables.cpp
+  table/breakpoint_placement.cpp
+  table/cross_flow_writer.cpp
+  table/cross_flow_generator.cpp
   table/table_generator.cpp
   table/table_inspector.cpp
   table/jsbsim_export.cpp)

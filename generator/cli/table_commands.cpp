@@ -1,6 +1,7 @@
 // propload generate, inspect and export: the offline tables.
 #include "../io/input_error.hpp"
 #include "../io/text_file.hpp"
+#include "../table/cross_flow_generator.hpp"
 #include "../table/grid_spec.hpp"
 #include "../table/jsbsim_export.hpp"
 #include "../table/table_generator.hpp"
@@ -13,6 +14,7 @@
 #include "rt_binary.hpp"
 #include "sha256.hpp"
 #include "table_file.hpp"
+#include "table_limits.hpp"
 #include "value_range.hpp"
 #ifdef PROPLOAD_WITH_MPI
 #include "../table/mpi_context.hpp"
@@ -34,6 +36,9 @@ namespace {
 std::string options_json(const GridSpec& grid) {
     JsonObject o;
     o.number("tolerance", grid.tolerance).boolean("phase_lag", grid.phase_lag);
+    if (grid.unsteady_tolerance != grid.tolerance)
+        o.number("unsteady_tolerance", grid.unsteady_tolerance);
+    if (grid.format_version == 2) o.number("target_error", grid.target_error);
     o.boolean("steady", grid.steady).boolean("unsteady", grid.unsteady);
     return o.str();
 }
@@ -54,29 +59,87 @@ void print_estimate(const char* name, const ErrorEstimate& e) {
 
 } // namespace
 
+void print_components(const char* what, const std::array<double, 6>& v) {
+    std::fprintf(stderr, "    %-14s", what);
+    for (const double x : v)
+        std::fprintf(stderr, " %9.2e", x);
+    std::fprintf(stderr, "\n");
+}
+
+void print_cross_flow_report(const std::string& output, const GridSpec& grid,
+                             const GenerateReport& r) {
+    std::fprintf(stderr,
+                 "%s: format version 2, %ld steady and %ld unsteady points in %.2f s (steady "
+                 "%.2f s, unsteady %.2f s), %ld flagged\n",
+                 output.c_str(), r.steady_points, r.unsteady_points, r.seconds, r.steady_seconds,
+                 r.unsteady_seconds, r.flagged_points);
+    if (grid.target_error > 0.0)
+        std::fprintf(stderr, "  breakpoints placed for a target error of %g: %ld model evaluations%s\n",
+                     grid.target_error, r.placement_evaluations,
+                     r.budget_reached ? " (stopped at maxPoints: the target may be missed)" : "");
+    if (!grid.steady) return;
+    std::fprintf(stderr, "  achieved error at random points, relative to each component's range "
+                         "(CFx CFy CFz CMx CMy CMz):\n");
+    for (int regime = 0; regime < 2; ++regime) {
+        std::fprintf(stderr, "  %s, %d points\n", regime == 0 ? "attached" : "stalled",
+                     r.achieved.samples[regime]);
+        print_components("rms", r.achieved.rms[regime]);
+        print_components("max", r.achieved.max[regime]);
+    }
+}
+
 int run_generate(int argc, char** argv) {
     std::string case_path, grid_path, output;
     GenerateSettings settings;
     bool quiet = false, strict_geometry = false;
+    double target_error = -1.0;
+    long max_points = 0;
     po::options_description options("propload generate");
     options.add_options()("case", po::value(&case_path)->required(), "propeller case file (XML)")(
         "grid", po::value(&grid_path)->required(), "grid spec (XML, schemas/grid.xsd)")(
         "output,o", po::value(&output)->required(), "HDF5 table to write")(
         "threads", po::value(&settings.threads)->default_value(0), "worker threads (0: all cores)")(
         "resume", po::bool_switch(&settings.resume),
-        "compute only the rows missing from an interrupted OUT")("quiet", po::bool_switch(&quiet),
-                                                                 "no progress or summary");
+        "compute only the rows missing from an interrupted OUT (format version 1 grids)")(
+        "quiet", po::bool_switch(&quiet), "no progress or summary")(
+        "target-error", po::value(&target_error),
+        "place the steady breakpoints until the interpolation error is at most this fraction of "
+        "each component's range (format version 2 grids; overrides the grid's targetError)")(
+        "max-points", po::value(&max_points),
+        "budget of steady points for --target-error (overrides the grid's maxPoints)")(
+        "error-points", po::value(&settings.achieved_error_points)->default_value(2000),
+        "random points at which the achieved error is measured (format version 2)");
     add_strict_geometry_option(options, strict_geometry);
     if (!parse_command_line(argc, argv, options,
                             "usage: propload generate --case FILE --grid FILE -o OUT.h5 [--threads "
-                            "N] [--resume] [--quiet]")) {
+                            "N] [--resume] [--quiet] [--target-error E] [--max-points N]")) {
         return exit_ok;
     }
     if (settings.threads < 0 || settings.threads > 1024)
         throw InputError("--threads must lie in [0, 1024]");
     settings.progress = !quiet;
     const auto case_file = read_case_file_warning(case_path, strict_geometry);
-    const auto grid = read_grid_spec(grid_path);
+    auto grid = read_grid_spec(grid_path);
+    if (target_error >= 0.0 || max_points > 0) {
+        if (grid.format_version != 2)
+            throw InputError(grid_path + ": --target-error and --max-points need a grid of format "
+                                         "version 2 (axes J_axial, pitch_deg, J_cross)");
+        if (target_error >= 0.0) {
+            if (!(target_error == 0.0 || (target_error >= 1e-5 && target_error <= 0.5)))
+                throw InputError("--target-error must be 0 (axes as given) or lie in [1e-5, 0.5]");
+            grid.target_error = target_error;
+        }
+        if (max_points > 0) {
+            if (max_points < 8 || static_cast<std::size_t>(max_points) > rt::max_table_points)
+                throw InputError("--max-points must lie in [8, 10^7]");
+            grid.max_points = static_cast<std::size_t>(max_points);
+        }
+    }
+    if (settings.achieved_error_points < 0 || settings.achieved_error_points > 1000000)
+        throw InputError("--error-points must lie in [0, 1000000]");
+    if (grid.format_version == 2 && settings.resume)
+        throw InputError(grid_path + ": a table of format version 2 is written whole when it is "
+                                     "done (a killed run leaves no table): rerun without --resume");
     TableProvenance p;
     p.program_version = program_version();
     p.creation_time = iso8601_now();
@@ -103,6 +166,13 @@ int run_generate(int argc, char** argv) {
         settings.threads = 1;
     }
 #endif
+    if (grid.format_version == 2) {
+        if (parallel) throw InputError("tables of format version 2 are generated on threads only");
+        const auto report =
+            generate_cross_flow_table(case_file.propeller, grid, output, p, settings);
+        if (report_here) print_cross_flow_report(output, grid, report);
+        return report.flagged_points == 0 ? exit_ok : exit_unconverged;
+    }
     const auto report = generate_table(case_file.propeller, grid, output, p, settings, parallel);
     if (report_here) {
         const int threads = settings.threads > 0

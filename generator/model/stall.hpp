@@ -11,4 +11,13 @@ double angle_of_maximum_lift(const AirfoilSet::AtRadius& airfoil);
 
 bool stalled_at_075R(const Propeller& propeller, const OperatingPoint& op);
 
+// The angle of minimum cL, searched over [-30, 0] deg likewise.
+double angle_of_minimum_lift(const AirfoilSet::AtRadius& airfoil);
+
+// Stall anywhere on the ring r = 0.75 R of an inclined disk: the section at the two azimuths
+// where the cross-flow adds to or takes from the tangential speed most (gamma_c, gamma_c + pi)
+// beyond the angle of maximum lift, or below that of minimum lift (windmilling). Separates
+// attached from stalled points in the table-error figures of format version 2.
+bool ring_stalled_at_075R(const Propeller& propeller, const OperatingPoint& op);
+
 } // namespace propload

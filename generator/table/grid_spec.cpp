@@ -7,6 +7,7 @@
 #include "grid_axis.hpp"
 #include "table_limits.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -78,6 +79,56 @@ bool read_bool(const XmlDocument& doc, const xmlNode* node, const char* name, bo
     doc.fail(node, std::string("attribute '") + name + "' must be true or false, not '" + v + "'");
 }
 
+// Version 2: (J_axial, pitch_deg, J_cross[, freq]); J and the angles belong to version 1.
+void read_cross_flow_axes(const XmlDocument& doc, GridSpec& spec) {
+    spec.format_version = 2;
+    if (!spec.advance_ratio.empty() || !spec.alpha_rad.empty() || !spec.beta_rad.empty())
+        doc.fail(doc.root(), "axes J_axial and J_cross (format version 2) do not go with J, "
+                             "alpha_deg or beta_deg (version 1)");
+    const std::pair<const char*, const std::vector<double>*> required[3] = {
+        {"J_axial", &spec.j_axial}, {"pitch_deg", &spec.pitch_rad}, {"J_cross", &spec.j_cross}};
+    for (const auto& [name, values] : required) {
+        if (values->empty()) doc.fail(doc.root(), std::string("missing axis '") + name + "'");
+    }
+    if (spec.unsteady && spec.freq.empty())
+        doc.fail(doc.root(), "missing axis 'freq' (the unsteady tables need it)");
+    for (const auto* axis : {&spec.j_axial, &spec.j_cross}) {
+        const char* name = axis == &spec.j_axial ? "J_axial" : "J_cross";
+        if (axis->front() < 0.0)
+            doc.fail(doc.root(), std::string("axis '") + name +
+                                     "' must not be negative (reverse axial flow is not modelled; "
+                                     "the cross-flow direction is the lookup's rotation)");
+    }
+    if (std::hypot(spec.j_axial.back(), spec.j_cross.back()) > max_advance_ratio)
+        doc.fail(doc.root(), "the corner (J_axial, J_cross) of the grid has J above 20");
+    for (const double f : spec.freq) {
+        if (f < 0.0 || f > max_frequency_ratio)
+            doc.fail(doc.root(), "axis 'freq': frequencies (f/n) must lie in [0, 100]");
+    }
+    for (auto& a : spec.pitch_rad)
+        a *= deg;
+    const std::pair<const char*, const std::vector<double>*> named[4] = {
+        {"J_axial", &spec.j_axial},
+        {"pitch_deg", &spec.pitch_rad},
+        {"J_cross", &spec.j_cross},
+        {"freq", &spec.freq}};
+    for (const auto& [name, values] : named) {
+        if (values->empty()) continue;
+        if (const auto problem = rt::axis_problem(*values); !problem.empty())
+            doc.fail(doc.root(), std::string("axis '") + name + "': " + problem);
+    }
+    std::size_t points = spec.j_axial.size() * spec.pitch_rad.size(); // each <= 1e5: no wrap
+    for (const std::size_t n : {spec.j_cross.size(), std::max<std::size_t>(spec.freq.size(), 1)}) {
+        points *= n;
+        if (points > rt::max_table_points)
+            doc.fail(doc.root(), "the grid has more than " + std::to_string(rt::max_table_points) +
+                                     " points in one table");
+    }
+    if (spec.target_error > 0.0 &&
+        spec.j_axial.size() * spec.pitch_rad.size() * spec.j_cross.size() > spec.max_points)
+        doc.fail(doc.root(), "maxPoints is below the points of the axes given");
+}
+
 } // namespace
 
 GridSpec read_grid_spec(const std::string& path) {
@@ -92,6 +143,11 @@ GridSpec read_grid_spec(const std::string& path) {
             spec.tolerance = doc.number(options, "tolerance");
         if (!(spec.tolerance >= min_tolerance && spec.tolerance < max_tolerance))
             doc.fail(options, "tolerance must lie in [1e-7, 0.1)");
+        spec.unsteady_tolerance = spec.tolerance;
+        if (doc.has_attribute(options, "unsteadyTolerance"))
+            spec.unsteady_tolerance = doc.number(options, "unsteadyTolerance");
+        if (!(spec.unsteady_tolerance >= min_tolerance && spec.unsteady_tolerance < max_tolerance))
+            doc.fail(options, "unsteadyTolerance must lie in [1e-7, 0.1)");
         spec.phase_lag = read_bool(doc, options, "phaseLag", false);
         const std::string tables = doc.attribute(options, "tables", "steady");
         std::istringstream words(tables);
@@ -106,13 +162,27 @@ GridSpec read_grid_spec(const std::string& path) {
         }
         if (!spec.steady && !spec.unsteady)
             doc.fail(options, "tables: name at least one of steady, unsteady");
+        if (doc.has_attribute(options, "targetError")) {
+            spec.target_error = doc.number(options, "targetError");
+            if (!(spec.target_error == 0.0 ||
+                  (spec.target_error >= 1e-5 && spec.target_error <= 0.5)))
+                doc.fail(options, "targetError must be 0 (axes as given) or lie in [1e-5, 0.5]");
+        }
+        if (doc.has_attribute(options, "maxPoints")) {
+            const double n = doc.number(options, "maxPoints");
+            if (!(n >= 8 && n <= static_cast<double>(rt::max_table_points)))
+                doc.fail(options, "maxPoints must lie in [8, 10^7]");
+            spec.max_points = static_cast<std::size_t>(n);
+        }
     }
 
     std::map<std::string, std::vector<double>*> axes{{"J", &spec.advance_ratio},
                                                      {"pitch_deg", &spec.pitch_rad},
                                                      {"alpha_deg", &spec.alpha_rad},
                                                      {"beta_deg", &spec.beta_rad},
-                                                     {"freq", &spec.freq}};
+                                                     {"freq", &spec.freq},
+                                                     {"J_axial", &spec.j_axial},
+                                                     {"J_cross", &spec.j_cross}};
     for (const xmlNode* node : doc.children(doc.root())) {
         const std::string kind = XmlDocument::name_of(node);
         if (kind == "Options") continue;
@@ -120,14 +190,22 @@ GridSpec read_grid_spec(const std::string& path) {
         const std::string name = doc.attribute(node, "name");
         const auto it = axes.find(name);
         if (it == axes.end())
-            doc.fail(node,
-                     "unknown axis name '" + name + "' (J, pitch_deg, alpha_deg, beta_deg, freq)");
+            doc.fail(node, "unknown axis name '" + name +
+                               "' (J, pitch_deg, alpha_deg, beta_deg, freq; or J_axial, "
+                               "pitch_deg, J_cross, freq)");
         if (!it->second->empty()) doc.fail(node, "axis '" + name + "' appears twice");
         *it->second = read_axis(doc, node, name);
     }
     const auto require = [&](const std::vector<double>& v, const char* name, const char* why) {
         if (v.empty()) doc.fail(doc.root(), std::string("missing axis '") + name + "'" + why);
     };
+    if (!spec.j_axial.empty() || !spec.j_cross.empty()) {
+        read_cross_flow_axes(doc, spec);
+        return spec;
+    }
+    if (spec.target_error > 0.0)
+        doc.fail(doc.root(), "targetError needs the axes of format version 2 (J_axial, "
+                             "pitch_deg, J_cross)");
     require(spec.advance_ratio, "J", "");
     require(spec.pitch_rad, "pitch_deg", "");
     require(spec.alpha_rad, "alpha_deg", "");

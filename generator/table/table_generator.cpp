@@ -81,11 +81,15 @@ void compute_row(const Propeller& propeller, const GridSpec& grid, std::size_t r
     }
     if (unsteady) {
         const auto start = Clock::now();
+        SteadyOptions unsteady_options = options;
+        unsteady_options.integration.tolerance = grid.unsteady_tolerance;
         const std::size_t nf = grid.freq.size();
         const OperatingPoint op{grid.advance_ratio[i.J], grid.pitch_rad[i.pitch],
                                 grid.alpha_rad[i.alpha], 0.0};
-        const auto a = unsteady_derivatives(propeller, op, InflowAngle::alpha, grid.freq, options);
-        const auto b = unsteady_derivatives(propeller, op, InflowAngle::beta, grid.freq, options);
+        const auto a =
+            unsteady_derivatives(propeller, op, InflowAngle::alpha, grid.freq, unsteady_options);
+        const auto b =
+            unsteady_derivatives(propeller, op, InflowAngle::beta, grid.freq, unsteady_options);
         for (std::size_t f = 0; f < nf; ++f)
             require_finite(all_finite(a.derivatives[f]) && all_finite(b.derivatives[f]), op);
         for (std::size_t f = 0; f < nf; ++f) {

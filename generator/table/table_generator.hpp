@@ -3,6 +3,7 @@
 // (J, pitch, alpha) with dynamic scheduling on threads, or over MPI ranks; resumable; ends with
 // the interpolation-error estimate.
 #include "../model/propeller.hpp"
+#include "cross_flow_tables.hpp"
 #include "grid_spec.hpp"
 #include "table_writer.hpp"
 
@@ -14,7 +15,8 @@ struct GenerateSettings {
     int threads = 0; // 0: all cores
     bool resume = false;
     bool progress = true; // on a terminal: points done of total, rate, ETA
-    int error_samples = 64;
+    int error_samples = 64;          // version 1: cell centres of the error estimate
+    int achieved_error_points = 2000; // version 2: random points of the achieved error
 };
 
 struct GenerateReport {
@@ -24,6 +26,10 @@ struct GenerateReport {
     double seconds = 0.0, steady_seconds = 0.0,
            unsteady_seconds = 0.0; // wall, and summed thread time
     ErrorEstimate steady_error, d_alpha_error, d_beta_error;
+    // Version 2.
+    long placement_evaluations = 0; // model evaluations made to place the breakpoints
+    bool budget_reached = false;    // placement stopped at the grid's maxPoints
+    AchievedError achieved;
 };
 
 GenerateReport generate_table(const Propeller& propeller, const GridSpec& grid,

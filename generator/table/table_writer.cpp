@@ -3,6 +3,7 @@
 #include "../io/input_error.hpp"
 #include "file_digest.hpp"
 #include "hdf5_attributes.hpp"
+#include "hdf5_write.hpp"
 #include "table_format_v1.hpp"
 
 #include <hdf5.h>
@@ -27,68 +28,12 @@ namespace v1 = table_v1;
 
 namespace {
 
-// HDF5 ids closed on scope exit.
-class Id {
-  public:
-    Id() = default;
-    Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-    Id(Id&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = H5I_INVALID_HID; }
-    Id& operator=(Id&& o) noexcept {
-        std::swap(id_, o.id_);
-        std::swap(close_, o.close_);
-        return *this;
-    }
-    ~Id() {
-        if (id_ >= 0 && close_) close_(id_);
-    }
-    hid_t get() const { return id_; }
-    hid_t release() { return std::exchange(id_, H5I_INVALID_HID); }
-    explicit operator bool() const { return id_ >= 0; }
-
-  private:
-    hid_t id_ = H5I_INVALID_HID;
-    herr_t (*close_)(hid_t) = nullptr;
-};
-
-// The system's reason where it is one a user can act on (HDF5 keeps errno from the write).
-std::string system_reason() {
-    const int e = errno;
-    return e == EFBIG || e == ENOSPC || e == EDQUOT || e == EIO || e == EACCES || e == EROFS
-               ? std::string(": ") + std::strerror(e)
-               : std::string();
-}
-
-void check(herr_t status, const std::string& what) {
-    if (status < 0) throw InputError("HDF5: " + what + " failed" + system_reason());
-}
-
-Id complex_type() {
-    Id type(H5Tcreate(H5T_COMPOUND, 2 * sizeof(double)), H5Tclose);
-    H5Tinsert(type.get(), "r", 0, H5T_NATIVE_DOUBLE);
-    H5Tinsert(type.get(), "i", sizeof(double), H5T_NATIVE_DOUBLE);
-    return type;
-}
-
-void write_string_attribute(hid_t object, const char* name, const std::string& value) {
-    Id type(H5Tcopy(H5T_C_S1), H5Tclose);
-    H5Tset_size(type.get(), H5T_VARIABLE);
-    H5Tset_cset(type.get(), H5T_CSET_UTF8);
-    Id space(H5Screate(H5S_SCALAR), H5Sclose);
-    if (H5Aexists(object, name) > 0) H5Adelete(object, name);
-    Id attribute(H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                 H5Aclose);
-    const char* text = value.c_str();
-    check(H5Awrite(attribute.get(), type.get(), &text), std::string("writing attribute ") + name);
-}
-
-template <class T>
-void write_number_attribute(hid_t object, const char* name, hid_t type, const T* values,
-                            hsize_t count) {
-    Id space(count == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &count, nullptr), H5Sclose);
-    if (H5Aexists(object, name) > 0) H5Adelete(object, name);
-    Id attribute(H5Acreate2(object, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-    check(H5Awrite(attribute.get(), type, values), std::string("writing attribute ") + name);
-}
+using hdf5::check;
+using hdf5::complex_type;
+using hdf5::Id;
+using hdf5::system_reason;
+using hdf5::write_number_attribute;
+using hdf5::write_string_attribute;
 
 constexpr double not_a_number[2] = {std::numeric_limits<double>::quiet_NaN(),
                                     std::numeric_limits<double>::quiet_NaN()}; // real, or r and i

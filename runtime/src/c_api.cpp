@@ -1,7 +1,9 @@
 // The C ABI of the runtime. Every entry point catches everything: no exception crosses it.
 #include "../include/propload/runtime.h"
+#include "flag_text.hpp"
 #include "rt_binary.hpp"
 #include "table_file.hpp"
+#include "wind_frame.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -37,15 +39,95 @@ void fill_nan(double* v, std::size_t n) {
         v[i] = std::numeric_limits<double>::quiet_NaN();
 }
 
+bool cross_flow(const propload_rt_table* t) {
+    return t->set.frame == propload::rt::TableFrame::cross_flow;
+}
+
+// A version 2 steady lookup: the reference frame's loads at (J_axial, pitch, J_cross), turned to
+// the wind's direction.
+unsigned cross_flow_steady(const propload_rt_table* t, const LookupTable& table, unsigned* hints,
+                           double pitch, const propload::rt::WindDirection& wind, double coeff[6]) {
+    const double x[3] = {wind.j_axial, pitch, wind.j_cross};
+    double reference[6];
+    const unsigned flags = table.evaluate(x, reference, t->extrapolate, hints);
+    propload::rt::rotate_from_reference(reference, wind, coeff);
+    return flags;
+}
+
+const LookupTable* steady_table(const propload_rt_table* t, double coeff[6]) {
+    const LookupTable* table = t ? t->set.get(TableKind::steady) : nullptr;
+    if ((!table || !coeff) && coeff) fill_nan(coeff, 6);
+    return coeff ? table : nullptr;
+}
+
 unsigned steady_lookup(const propload_rt_table* t, unsigned* hints, double J, double pitch,
                        double alpha, double beta, double coeff[6]) {
-    const LookupTable* table = t ? t->set.get(TableKind::steady) : nullptr;
-    if (!table || !coeff) {
-        if (coeff) fill_nan(coeff, 6);
-        return PROPLOAD_RT_NO_TABLE;
-    }
+    const LookupTable* table = steady_table(t, coeff);
+    if (!table) return PROPLOAD_RT_NO_TABLE;
+    if (cross_flow(t))
+        return cross_flow_steady(t, *table, hints, pitch,
+                                 propload::rt::wind_of_angles(J, alpha, beta), coeff);
     const double x[4] = {J, pitch, alpha, beta};
     return table->evaluate(x, coeff, t->extrapolate, hints);
+}
+
+unsigned velocity_lookup(const propload_rt_table* t, unsigned* hints, double pitch, double u,
+                         double v, double w, double n, double diameter, double coeff[6]) {
+    const LookupTable* table = steady_table(t, coeff);
+    if (!table) return PROPLOAD_RT_NO_TABLE;
+    const double nd = n * diameter;
+    if (!(nd != 0.0) || !std::isfinite(nd)) { // also NaN
+        fill_nan(coeff, 6);
+        return PROPLOAD_RT_NAN(0) | PROPLOAD_RT_NAN(2);
+    }
+    if (cross_flow(t))
+        return cross_flow_steady(t, *table, hints, pitch,
+                                 propload::rt::wind_of_velocity(u, v, w, 1.0 / nd), coeff);
+    // Version 1: the angles of the velocity (alpha = atan2(w, u), beta = asin(v / V)).
+    const double speed = std::sqrt(u * u + v * v + w * w);
+    const double x[4] = {speed / nd, pitch, std::atan2(w, u),
+                         speed > 0.0 ? std::asin(v / speed) : 0.0};
+    return table->evaluate(x, coeff, t->extrapolate, hints);
+}
+
+void copy_split(const double* interleaved, double* re, double* im) {
+    for (int c = 0; c < 6; ++c) {
+        if (re) re[c] = interleaved[2 * c];
+        if (im) im[c] = interleaved[2 * c + 1];
+    }
+}
+
+// Both derivatives at (J, pitch, alpha, beta, freq) into interleaved re/im arrays.
+unsigned unsteady_lookup(const propload_rt_table* t, double J, double pitch, double alpha,
+                         double beta, double freq, double d_alpha[12], double d_beta[12]) {
+    const LookupTable* tables[2] = {t ? t->set.get(TableKind::d_alpha) : nullptr,
+                                    t ? t->set.get(TableKind::d_beta) : nullptr};
+    if (!tables[0] || !tables[1] || (!cross_flow(t) && beta != 0.0)) {
+        fill_nan(d_alpha, 12);
+        fill_nan(d_beta, 12);
+        return PROPLOAD_RT_NO_TABLE;
+    }
+    if (!cross_flow(t)) {
+        const double x[4] = {J, pitch, alpha, freq};
+        return tables[0]->evaluate(x, d_alpha, t->extrapolate, nullptr) |
+               tables[1]->evaluate(x, d_beta, t->extrapolate, nullptr);
+    }
+    const auto chain = propload::rt::angle_chain(J, alpha, beta);
+    const double x[4] = {chain.wind.j_axial, pitch, chain.wind.j_cross, freq};
+    double reference[2][12];
+    unsigned flags = 0;
+    for (int k = 0; k < 2; ++k)
+        flags |= tables[k]->evaluate(x, reference[k], t->extrapolate, nullptr);
+    double theta[12], psi[12];
+    for (std::size_t part = 0; part < 2; ++part) { // re, then im
+        propload::rt::rotate_from_reference(reference[0] + part, chain.wind, theta + part, 2);
+        propload::rt::rotate_from_reference(reference[1] + part, chain.wind, psi + part, 2);
+    }
+    for (int c = 0; c < 12; ++c) {
+        d_alpha[c] = chain.alpha_theta * theta[c] + chain.alpha_psi * psi[c];
+        d_beta[c] = chain.beta_theta * theta[c] + chain.beta_psi * psi[c];
+    }
+    return flags;
 }
 
 } // namespace
@@ -114,6 +196,17 @@ unsigned propload_rt_steady_hinted(const propload_rt_table* t, propload_rt_hint*
     return steady_lookup(t, hint ? hint->cell : nullptr, J, pitch, alpha, beta, coeff);
 }
 
+unsigned propload_rt_steady_velocity(const propload_rt_table* t, double pitch, double u, double v,
+                                     double w, double n, double diameter, double coeff[6]) {
+    return velocity_lookup(t, nullptr, pitch, u, v, w, n, diameter, coeff);
+}
+
+unsigned propload_rt_steady_velocity_hinted(const propload_rt_table* t, propload_rt_hint* hint,
+                                            double pitch, double u, double v, double w, double n,
+                                            double diameter, double coeff[6]) {
+    return velocity_lookup(t, hint ? hint->cell : nullptr, pitch, u, v, w, n, diameter, coeff);
+}
+
 unsigned propload_rt_steady_batch(const propload_rt_table* t, size_t n, const double* J,
                                   const double* pitch, const double* alpha, const double* beta,
                                   double* coeff, unsigned* flags) {
@@ -129,32 +222,55 @@ unsigned propload_rt_steady_batch(const propload_rt_table* t, size_t n, const do
     return all;
 }
 
+unsigned propload_rt_steady_velocity_batch(const propload_rt_table* t, size_t n,
+                                           const double* pitch, const double* u, const double* v,
+                                           const double* w, const double* rev_per_s,
+                                           double diameter, double* coeff, unsigned* flags) {
+    if (!pitch || !u || !v || !w || !rev_per_s || !coeff) return PROPLOAD_RT_NO_TABLE;
+    unsigned all = 0;
+    unsigned hints[4] = {0, 0, 0, 0};
+    for (size_t i = 0; i < n; ++i) {
+        const unsigned f = velocity_lookup(t, hints, pitch[i], u[i], v[i], w[i], rev_per_s[i],
+                                           diameter, coeff + 6 * i);
+        if (flags) flags[i] = f;
+        all |= f;
+    }
+    return all;
+}
+
 unsigned propload_rt_unsteady(const propload_rt_table* t, int wrt, double J, double pitch,
                               double alpha, double freq, double re[6], double im[6]) {
-    const LookupTable* table = nullptr;
-    if (t && (wrt == PROPLOAD_RT_WRT_ALPHA || wrt == PROPLOAD_RT_WRT_BETA)) {
-        table = t->set.get(wrt == PROPLOAD_RT_WRT_ALPHA ? TableKind::d_alpha : TableKind::d_beta);
-    }
-    if (!table || !re || !im) {
+    if (!re || !im || (wrt != PROPLOAD_RT_WRT_ALPHA && wrt != PROPLOAD_RT_WRT_BETA)) {
         if (re) fill_nan(re, 6);
         if (im) fill_nan(im, 6);
         return PROPLOAD_RT_NO_TABLE;
     }
-    const double x[4] = {J, pitch, alpha, freq};
-    double both[12];
-    const unsigned flags = table->evaluate(x, both, t->extrapolate, nullptr);
-    for (int c = 0; c < 6; ++c) {
-        re[c] = both[2 * c];
-        im[c] = both[2 * c + 1];
-    }
+    double both[2][12];
+    const unsigned flags = unsteady_lookup(t, J, pitch, alpha, 0.0, freq, both[0], both[1]);
+    copy_split(both[wrt == PROPLOAD_RT_WRT_ALPHA ? 0 : 1], re, im);
     return flags;
+}
+
+unsigned propload_rt_unsteady_derivatives(const propload_rt_table* t, double J, double pitch,
+                                          double alpha, double beta, double freq,
+                                          double d_alpha_re[6], double d_alpha_im[6],
+                                          double d_beta_re[6], double d_beta_im[6]) {
+    double both[2][12];
+    const unsigned flags = unsteady_lookup(t, J, pitch, alpha, beta, freq, both[0], both[1]);
+    copy_split(both[0], d_alpha_re, d_alpha_im);
+    copy_split(both[1], d_beta_re, d_beta_im);
+    return flags;
+}
+
+int propload_rt_format_version(const propload_rt_table* t) {
+    return t ? static_cast<int>(t->set.frame) : 0;
 }
 
 size_t propload_rt_axis(const propload_rt_table* t, int table, int axis, double* values,
                         size_t capacity) {
     if (!t || table < 0 || table >= 3 || axis < 0 || axis >= 4) return 0;
     const LookupTable* lookup = t->set.get(static_cast<TableKind>(table));
-    if (!lookup) return 0;
+    if (!lookup || static_cast<size_t>(axis) >= lookup->dimensions) return 0;
     const auto& b = lookup->axes[static_cast<std::size_t>(axis)].breakpoints();
     if (values) {
         for (size_t i = 0; i < b.size() && i < capacity; ++i)
@@ -173,6 +289,19 @@ void propload_rt_dimensional(const double coeff[6], double rho, double n, double
         loads[c] = coeff[c] * force;
     for (int c = 3; c < 6; ++c)
         loads[c] = coeff[c] * force * R;
+}
+
+size_t propload_rt_table_flag_text(const propload_rt_table* t, unsigned flags, int table,
+                                   char* text, size_t capacity) {
+    if (!t || !cross_flow(t)) return propload_rt_flag_text(flags, table, text, capacity);
+    const char* axis_names[4] = {"J_axial", "pitch", "J_cross", "freq"};
+    return propload::rt::describe_flags(flags, axis_names, text, capacity);
+}
+
+void propload_rt_body_axes(const double in[6], double out[6]) {
+    if (!in || !out) return;
+    for (int c = 0; c < 6; ++c)
+        out[c] = c % 3 == 0 ? in[c] : -in[c];
 }
 
 double propload_rt_advance_ratio(double airspeed, double n, double diameter) {

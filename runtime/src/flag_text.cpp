@@ -1,11 +1,15 @@
 // propload_rt_flag_text: the flag bits of a lookup in words.
+#include "flag_text.hpp"
+
 #include "../include/propload/runtime.h"
 
 #include <cstdio>
 #include <string>
 
-extern "C" size_t propload_rt_flag_text(unsigned flags, int table, char* text, size_t capacity) {
-    const char* axis_names[4] = {"J", "pitch", "alpha", table == 0 ? "beta" : "freq"};
+namespace propload::rt {
+
+std::size_t describe_flags(unsigned flags, const char* const axis_names[4], char* text,
+                           std::size_t capacity) {
     std::string words;
     const auto add = [&words](const std::string& part) {
         words += (words.empty() ? "" : "; ") + part;
@@ -21,4 +25,11 @@ extern "C" size_t propload_rt_flag_text(unsigned flags, int table, char* text, s
     if (words.empty()) words = "no flags";
     if (text && capacity > 0) std::snprintf(text, capacity, "%s", words.c_str());
     return words.size();
+}
+
+} // namespace propload::rt
+
+extern "C" size_t propload_rt_flag_text(unsigned flags, int table, char* text, size_t capacity) {
+    const char* axis_names[4] = {"J", "pitch", "alpha", table == 0 ? "beta" : "freq"};
+    return propload::rt::describe_flags(flags, axis_names, text, capacity);
 }

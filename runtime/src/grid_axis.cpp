@@ -38,19 +38,40 @@ GridAxis::GridAxis(std::vector<double> breakpoints) : breakpoints_(std::move(bre
         if (std::abs(breakpoints_[i] - expected) > 1e-12 * (std::abs(expected) + step_))
             uniform_ = false;
     }
+    if (uniform_) return;
+    const double span = breakpoints_.back() - breakpoints_.front();
+    double narrowest = span;
+    for (std::size_t i = 0; i + 1 < n; ++i)
+        narrowest = std::min(narrowest, breakpoints_[i + 1] - breakpoints_[i]);
+    const double buckets = std::ceil(span / narrowest);
+    if (!(buckets <= static_cast<double>(max_index_buckets))) return; // bisection instead
+    const auto count = static_cast<std::size_t>(buckets);
+    step_ = span / static_cast<double>(count);
+    inverse_step_ = 1.0 / step_;
+    bucket_cell_.resize(count);
+    unsigned cell = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+        const double left = breakpoints_.front() + step_ * static_cast<double>(k);
+        while (cell + 2 < n && breakpoints_[cell + 1] <= left)
+            ++cell;
+        bucket_cell_[k] = cell;
+    }
 }
 
 unsigned GridAxis::search(double x, unsigned* hint, unsigned* comparisons) const {
     const unsigned last_cell = static_cast<unsigned>(breakpoints_.size() - 2);
     unsigned count = 0;
     unsigned cell = 0;
-    if (uniform_) {
+    if (uniform_ || !bucket_cell_.empty()) {
         const double c = std::floor((x - breakpoints_.front()) * inverse_step_);
+        const unsigned last = uniform_ ? last_cell : static_cast<unsigned>(bucket_cell_.size() - 1);
         // Written so that no NaN or out-of-range value reaches the cast.
-        cell = c >= static_cast<double>(last_cell) ? last_cell
-               : c > 0.0                           ? static_cast<unsigned>(c)
-                                                   : 0u;
-        // Round-off at a breakpoint: step to the cell that really holds x.
+        const unsigned k = c >= static_cast<double>(last) ? last
+                           : c > 0.0                      ? static_cast<unsigned>(c)
+                                                          : 0u;
+        cell = uniform_ ? k : bucket_cell_[k];
+        // A bucket holds at most one breakpoint, and round-off may put x one bucket off: step to
+        // the cell that really holds x.
         ++count;
         if (cell < last_cell && x >= breakpoints_[cell + 1]) {
             ++cell;

@@ -1,7 +1,10 @@
 #pragma once
 // One axis of a lookup table: strictly increasing breakpoints, and the cell that holds a query.
-// A uniform axis is located by arithmetic; any other by a hint check and a binary search, so a
-// lookup takes at most ceil(log2 n) + 3 comparisons per axis. No allocation.
+// A uniform axis is located by arithmetic. A non-uniform one by an index map: buckets of equal
+// width, no wider than the narrowest cell, each holding the cell of its left end, so that the
+// bucket of x and at most two comparisons give the cell (O(1), as on a uniform axis). Only an
+// axis whose map would exceed max_index_buckets falls back to a hint check and a binary search
+// (at most ceil(log2 n) + 3 comparisons). No allocation after construction.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -28,7 +31,8 @@ class GridAxis {
     inline CellPosition locate(double x, bool extrapolate, unsigned* hint) const;
 
     // The breakpoint comparisons the search for x makes (without a hint): 2 at most on a uniform
-    // axis, and at most ceil(log2(n)) + 2 on any other; the test of the bound uses it.
+    // or index-mapped axis, and at most ceil(log2(n)) + 2 on any other; the test of the bound
+    // uses it.
     unsigned comparisons_to_locate(double x) const {
         unsigned count = 0;
         search(x, nullptr, &count);
@@ -38,13 +42,17 @@ class GridAxis {
     const std::vector<double>& breakpoints() const { return breakpoints_; }
     std::size_t size() const { return breakpoints_.size(); }
     bool uniform() const { return uniform_; }
+    bool index_mapped() const { return !bucket_cell_.empty(); }
+
+    static constexpr std::size_t max_index_buckets = std::size_t{1} << 20;
 
   private:
     unsigned search(double x, unsigned* hint, unsigned* comparisons = nullptr) const;
     std::vector<double> breakpoints_;
     std::vector<double> inverse_width_; // 1 / (b[i+1] - b[i]) per cell: no division in a lookup
     bool uniform_ = false;
-    double step_ = 0.0, inverse_step_ = 0.0;
+    double step_ = 0.0, inverse_step_ = 0.0; // of the breakpoints (uniform) or of the buckets
+    std::vector<unsigned> bucket_cell_;      // cell holding each bucket's left end
 };
 
 // Inline: the hot path of every lookup.

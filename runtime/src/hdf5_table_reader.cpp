@@ -1,4 +1,4 @@
-// HDF5 table format version 1 into the runtime's tables (HDF5's C API only). Refuses foreign,
+// HDF5 table formats version 1 and 2 into the runtime's tables (HDF5's C API only). Refuses foreign,
 // truncated, incomplete or corrupted files (Fletcher32 checksums are verified on read), and
 // layouts the writer never makes: other element types, external or virtual storage, shapes
 // that disagree with the axes, datasets missing that the options say the file holds.
@@ -7,6 +7,7 @@
 #include "hdf5_storage.hpp"
 #include "table_file.hpp"
 #include "table_format_v1.hpp"
+#include "table_format_v2.hpp"
 #include "table_limits.hpp"
 
 #include <hdf5.h>
@@ -21,6 +22,7 @@ namespace propload::rt {
 namespace {
 
 namespace v1 = propload::table_v1;
+namespace v2 = propload::table_v2;
 
 struct Handle {
     hid_t id = H5I_INVALID_HID;
@@ -87,8 +89,7 @@ std::string open_dataset(hid_t file, const std::string& path, Element element, i
     return "";
 }
 
-std::string read_axis(hid_t file, int index, std::vector<double>& values) {
-    const std::string path = std::string(v1::axes_group) + "/" + v1::axis_names[index];
+std::string read_axis(hid_t file, const std::string& path, std::vector<double>& values) {
     Handle d;
     hsize_t n = 0;
     if (auto p = open_dataset(file, path, Element::float64, 1, d, &n); !p.empty()) return p;
@@ -102,13 +103,18 @@ std::string read_axis(hid_t file, int index, std::vector<double>& values) {
     return "";
 }
 
-// Reads a [n0][n1][n2][n3][6] dataset (real, or compound r/i) and its status.
-std::string read_table(hid_t file, const char* data_path, const char* status_path, int last_axis,
+// Reads a [n0][n1][n2]([n3])[6] dataset (real, or compound r/i) and its status; the axes are
+// named in axis_names, one per dimension, in the group axes_group.
+std::string read_table(hid_t file, const char* data_path, const char* status_path,
+                       const char* axes_group, const std::vector<const char*>& axis_names,
                        bool complex, LookupTable& table) {
+    const int rank = static_cast<int>(axis_names.size());
+    table.dimensions = axis_names.size();
     std::size_t points = 1;
-    for (int a = 0; a < 4; ++a) {
+    for (int a = 0; a < rank; ++a) {
         std::vector<double> b;
-        if (auto p = read_axis(file, a == 3 ? last_axis : a, b); !p.empty()) return p;
+        if (auto p = read_axis(file, std::string(axes_group) + "/" + axis_names[a], b); !p.empty())
+            return p;
         points *= b.size();
         if (points > max_table_points)
             return std::string(data_path) + ": its axes make more than " +
@@ -118,20 +124,20 @@ std::string read_table(hid_t file, const char* data_path, const char* status_pat
     table.components = complex ? 12 : 6;
     Handle d;
     hsize_t dims[5] = {};
-    if (auto p = open_dataset(file, data_path, complex ? Element::complex128 : Element::float64, 5,
-                              d, dims);
+    if (auto p = open_dataset(file, data_path, complex ? Element::complex128 : Element::float64,
+                              rank + 1, d, dims);
         !p.empty())
         return p;
-    for (int a = 0; a < 4; ++a) {
+    for (int a = 0; a < rank; ++a) {
         if (dims[a] != table.axes[a].size())
             return std::string(data_path) + ": size does not match its axes";
     }
-    if (dims[4] != 6) return std::string(data_path) + ": last dimension must be 6";
+    if (dims[rank] != 6) return std::string(data_path) + ": last dimension must be 6";
     Handle s;
     hsize_t status_dims[4] = {};
-    if (auto p = open_dataset(file, status_path, Element::uint8, 4, s, status_dims); !p.empty())
+    if (auto p = open_dataset(file, status_path, Element::uint8, rank, s, status_dims); !p.empty())
         return p;
-    if (!std::equal(status_dims, status_dims + 4, dims))
+    if (!std::equal(status_dims, status_dims + rank, dims))
         return std::string(status_path) + ": size does not match its axes";
     table.values.resize(points * table.components);
     herr_t read = -1;
@@ -177,9 +183,15 @@ std::string load_hdf5_table(const std::string& path, TableSet& set, bool digest_
         return "not a propload table (root attribute 'schema' is not \"propload-table\")";
     }
     const auto version = read_integer_attribute(file.id, v1::attr_schema_version);
-    if (version != v1::schema_version) {
+    if (version != v1::schema_version && version != v2::schema_version) {
         return "unsupported table format version " + std::to_string(version.value_or(0)) +
-               " (this runtime reads 1)";
+               " (this runtime reads 1 and 2)";
+    }
+    const bool cross_flow = version == v2::schema_version;
+    if (cross_flow && read_string_attribute(file.id, v2::attr_frame) !=
+                          std::optional<std::string>(v2::frame_name)) {
+        return std::string("format version 2 without the root attribute 'frame' = \"") +
+               v2::frame_name + "\"";
     }
     if (read_integer_attribute(file.id, v1::attr_complete) != 1) {
         return "incomplete table (root attribute 'complete' is not 1): finish it with propload "
@@ -191,18 +203,29 @@ std::string load_hdf5_table(const std::string& path, TableSet& set, bool digest_
     }
     const auto options = read_string_attribute(file.id, v1::attr_options);
     TableSet result;
+    result.frame = cross_flow ? TableFrame::cross_flow : TableFrame::angles;
+    const auto* names = cross_flow ? v2::axis_names : v1::axis_names;
     if (table_expected(file.id, v1::steady_group, options, "steady")) {
         LookupTable t;
-        if (auto p = read_table(file.id, v1::steady_coefficients, v1::steady_status, 3, false, t);
+        const std::vector<const char*> axes =
+            cross_flow ? std::vector<const char*>{names[0], names[1], names[2]}
+                       : std::vector<const char*>{names[0], names[1], names[2], names[3]};
+        if (auto p = read_table(file.id, v1::steady_coefficients, v1::steady_status,
+                                cross_flow ? v1::steady_group : v1::axes_group, axes, false, t);
             !p.empty())
             return p;
         result.tables[0] = std::move(t);
     }
     if (table_expected(file.id, v1::unsteady_group, options, "unsteady")) {
-        const char* names[2] = {v1::unsteady_d_alpha, v1::unsteady_d_beta};
+        const char* datasets[2] = {v1::unsteady_d_alpha, v1::unsteady_d_beta};
+        const std::vector<const char*> axes{names[0], names[1], names[2],
+                                            cross_flow ? names[3] : names[4]};
         for (int k = 0; k < 2; ++k) {
             LookupTable t;
-            if (auto p = read_table(file.id, names[k], v1::unsteady_status, 4, true, t); !p.empty())
+            if (auto p = read_table(file.id, datasets[k], v1::unsteady_status,
+                                    cross_flow ? v1::unsteady_group : v1::axes_group, axes, true,
+                                    t);
+                !p.empty())
                 return p;
             result.tables[1 + k] = std::move(t);
         }

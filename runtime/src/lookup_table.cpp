@@ -9,74 +9,76 @@ namespace propload::rt {
 
 std::size_t LookupTable::point_count() const {
     std::size_t n = 1;
-    for (const auto& a : axes)
-        n *= a.size();
+    for (std::size_t a = 0; a < dimensions; ++a)
+        n *= axes[a].size();
     return n;
 }
 
 namespace {
 
-// The blend of the (up to) 16 corners with non-zero weight, for a fixed component count.
-template <std::size_t C>
-void blend(const double* values, const std::size_t* offsets, const double* weights, unsigned n,
-           double* out) {
+// The cell of the query on each axis: offset of its lowest corner, the stride to the upper
+// corner (0 on a single-breakpoint axis) and the weights of the two sides.
+struct Cell {
+    std::size_t base = 0;
+    std::size_t step[axis_count] = {};
+    double lower[axis_count] = {}, upper[axis_count] = {};
+};
+
+// The blend of the 2^D corners, for fixed dimension and component counts (unrolled by the
+// compiler). Corners of zero weight are skipped, so that at a node the stored value comes back
+// bit for bit and a flagged neighbour that does not contribute does not flag the lookup.
+template <std::size_t D, std::size_t C>
+unsigned blend(const LookupTable& t, const Cell& cell, double* out) {
     double sum[C] = {};
-    for (unsigned k = 0; k < n; ++k) {
-        const double* v = values + offsets[k] * C;
+    unsigned flagged = 0;
+    for (unsigned corner = 0; corner < (1u << D); ++corner) {
+        double w = 1.0;
+        std::size_t point = cell.base;
+        for (std::size_t a = 0; a < D; ++a) {
+            const bool up = ((corner >> (D - 1 - a)) & 1u) != 0;
+            w *= up ? cell.upper[a] : cell.lower[a];
+            point += up ? cell.step[a] : 0;
+        }
+        if (w == 0.0) continue;
+        flagged |= t.status[point] != converged ? 1u : 0u;
+        const double* v = t.values.data() + point * C;
         for (std::size_t c = 0; c < C; ++c)
-            sum[c] += weights[k] * v[c];
+            sum[c] += w * v[c];
     }
     for (std::size_t c = 0; c < C; ++c)
         out[c] = sum[c];
+    return flagged ? PROPLOAD_RT_FLAGGED_POINT : 0u;
 }
 
 } // namespace
 
-unsigned LookupTable::evaluate(const double x[axis_count], double* out, bool extrapolate,
+unsigned LookupTable::evaluate(const double* x, double* out, bool extrapolate,
                                unsigned* hints) const {
-    std::size_t stride[axis_count], step[axis_count], base = 0;
-    double lower[axis_count], upper[axis_count];
+    Cell cell;
+    std::size_t stride = 1;
     unsigned flags = 0;
     bool nan = false;
-    stride[3] = 1;
-    for (std::size_t a = 3; a-- > 0;)
-        stride[a] = stride[a + 1] * axes[a + 1].size();
-    for (std::size_t a = 0; a < axis_count; ++a) {
-        const CellPosition cell = axes[a].locate(x[a], extrapolate, hints ? hints + a : nullptr);
-        flags |= cell.flags << (3 * a);
-        nan = nan || (cell.flags & 4u);
-        base += cell.index * stride[a];
+    for (std::size_t a = dimensions; a-- > 0;) {
+        const CellPosition p = axes[a].locate(x[a], extrapolate, hints ? hints + a : nullptr);
+        flags |= p.flags << (3 * a);
+        nan = nan || (p.flags & 4u);
+        cell.base += p.index * stride;
         const bool single = axes[a].size() == 1;
-        step[a] = single ? 0 : stride[a];
-        upper[a] = single ? 0.0 : cell.fraction;
-        lower[a] = 1.0 - upper[a];
+        cell.step[a] = single ? 0 : stride;
+        cell.upper[a] = single ? 0.0 : p.fraction;
+        cell.lower[a] = 1.0 - cell.upper[a];
+        stride *= axes[a].size();
     }
     if (nan) {
         for (std::size_t c = 0; c < components; ++c)
             out[c] = std::numeric_limits<double>::quiet_NaN();
         return flags;
     }
-    // Corners with non-zero weight only: at a node the stored value comes back bit for bit.
-    std::size_t offsets[16];
-    double weights[16];
-    unsigned n = 0;
-    for (unsigned corner = 0; corner < 16; ++corner) {
-        const unsigned b0 = corner >> 3, b1 = (corner >> 2) & 1u, b2 = (corner >> 1) & 1u,
-                       b3 = corner & 1u;
-        const double w = (b0 ? upper[0] : lower[0]) * (b1 ? upper[1] : lower[1]) *
-                         (b2 ? upper[2] : lower[2]) * (b3 ? upper[3] : lower[3]);
-        if (w == 0.0) continue;
-        const std::size_t point = base + b0 * step[0] + b1 * step[1] + b2 * step[2] + b3 * step[3];
-        if (status[point] != converged) flags |= PROPLOAD_RT_FLAGGED_POINT;
-        offsets[n] = point;
-        weights[n] = w;
-        ++n;
-    }
-    if (components == 6)
-        blend<6>(values.data(), offsets, weights, n, out);
-    else
-        blend<12>(values.data(), offsets, weights, n, out);
-    return flags;
+    if (dimensions == 3)
+        return flags | (components == 6 ? blend<3, 6>(*this, cell, out)
+                                        : blend<3, 12>(*this, cell, out));
+    return flags |
+           (components == 6 ? blend<4, 6>(*this, cell, out) : blend<4, 12>(*this, cell, out));
 }
 
 } // namespace propload::rt

@@ -1,7 +1,8 @@
 #pragma once
-// A 4-D table of interleaved components (all components of a grid point stored together), with
-// per-point solver status, and its multilinear interpolation: one cell search per axis serves
-// every component, 16 corners are blended. No allocation, no I/O, no exceptions.
+// A 3-D or 4-D table of interleaved components (all components of a grid point stored
+// together), with per-point solver status, and its multilinear interpolation: one cell search
+// per axis serves every component, 8 or 16 corners are blended. No allocation, no I/O, no
+// exceptions.
 #include "grid_axis.hpp"
 
 #include <array>
@@ -10,20 +11,21 @@
 
 namespace propload::rt {
 
-inline constexpr std::size_t axis_count = 4;
+inline constexpr std::size_t axis_count = 4; // at most
 
 enum PointStatus : std::uint8_t { not_computed = 0, converged = 1, flagged = 2 };
 
 struct LookupTable {
+    std::size_t dimensions = axis_count; // 3 or 4: the axes used, first ones first
     std::array<GridAxis, axis_count> axes;
     std::size_t components = 0;       // 6 (steady) or 12 (unsteady: re, im of each of 6)
-    std::vector<double> values;       // [n0][n1][n2][n3][components]
-    std::vector<std::uint8_t> status; // [n0][n1][n2][n3]
+    std::vector<double> values;       // [n0][n1][n2]([n3])[components]
+    std::vector<std::uint8_t> status; // [n0][n1][n2]([n3])
 
     std::size_t point_count() const;
-    // out receives `components` values. Returns flag bits (3 per axis, then flagged-point).
-    unsigned evaluate(const double x[axis_count], double* out, bool extrapolate,
-                      unsigned* hints) const;
+    // x holds `dimensions` coordinates; out receives `components` values. Returns flag bits (3
+    // per axis, then flagged-point). hints: one per axis, or null.
+    unsigned evaluate(const double* x, double* out, bool extrapolate, unsigned* hints) const;
 };
 
 } // namespace propload::rt

@@ -10,7 +10,6 @@ namespace propload::rt {
 namespace {
 
 constexpr char magic[8] = {'P', 'L', 'R', 'T', 'B', 'I', 'N', '\0'};
-constexpr std::uint32_t version = 1;
 constexpr std::uint32_t endianness = 0x01020304;
 
 std::uint64_t fnv1a(const unsigned char* data, std::size_t size) {
@@ -68,7 +67,7 @@ bool looks_like_rt_binary(const unsigned char* data, std::size_t size) {
 std::vector<unsigned char> to_rt_binary(const TableSet& set) {
     Writer w;
     w.bytes.insert(w.bytes.end(), magic, magic + sizeof magic);
-    w.put(version);
+    w.put(static_cast<std::uint32_t>(set.frame));
     w.put(endianness);
     const std::size_t size_offset = w.bytes.size();
     w.put(std::uint64_t{0});
@@ -82,11 +81,11 @@ std::vector<unsigned char> to_rt_binary(const TableSet& set) {
         if (!t) continue;
         w.put(std::uint32_t{k});
         w.put(static_cast<std::uint32_t>(t->components));
-        for (const auto& a : t->axes)
-            w.put(static_cast<std::uint32_t>(a.size()));
+        for (std::size_t a = 0; a < axis_count; ++a)
+            w.put(static_cast<std::uint32_t>(a < t->dimensions ? t->axes[a].size() : 0));
         w.put(std::uint32_t{0});
-        for (const auto& a : t->axes) {
-            for (const double b : a.breakpoints())
+        for (std::size_t a = 0; a < t->dimensions; ++a) {
+            for (const double b : t->axes[a].breakpoints())
                 w.put(b);
         }
         w.bytes.insert(w.bytes.end(), t->status.begin(), t->status.end());
@@ -110,8 +109,9 @@ std::string from_rt_binary(const unsigned char* data, std::size_t size, TableSet
         !r.get(reserved)) {
         return "truncated header";
     }
-    if (file_version != version)
-        return "unsupported rt-binary version " + std::to_string(file_version);
+    if (file_version != 1 && file_version != 2)
+        return "unsupported rt-binary version " + std::to_string(file_version) +
+               " (this runtime reads 1 and 2)";
     if (marker != endianness) return "written on a machine of other byte order";
     if (total != size)
         return "truncated or padded: header says " + std::to_string(total) + " bytes, got " +
@@ -121,6 +121,7 @@ std::string from_rt_binary(const unsigned char* data, std::size_t size, TableSet
     if (stored != fnv1a(data, size - sizeof stored)) return "checksum mismatch (corrupted)";
     if (count == 0 || count > table_kind_count) return "bad table count";
     TableSet result;
+    result.frame = file_version == 2 ? TableFrame::cross_flow : TableFrame::angles;
     for (std::uint32_t i = 0; i < count; ++i) {
         std::uint32_t kind = 0, components = 0, pad = 0;
         std::uint32_t sizes[axis_count] = {};
@@ -133,9 +134,11 @@ std::string from_rt_binary(const unsigned char* data, std::size_t size, TableSet
         if (components != (kind == 0 ? 6u : 12u)) return "bad component count";
         LookupTable t;
         t.components = components;
+        t.dimensions = result.frame == TableFrame::cross_flow && kind == 0 ? 3 : 4;
+        if (t.dimensions == 3 && sizes[3] != 0) return "bad axis size";
         // Sizes are checked against the bytes present before anything is allocated.
         std::size_t points = 1;
-        for (std::size_t a = 0; a < axis_count; ++a) {
+        for (std::size_t a = 0; a < t.dimensions; ++a) {
             if (sizes[a] == 0 || sizes[a] > max_axis_points) return "bad axis size";
             if (r.remaining() / sizeof(double) < sizes[a]) return "truncated axes";
             std::vector<double> b(sizes[a]);

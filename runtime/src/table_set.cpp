@@ -16,8 +16,12 @@ std::string validate(const TableSet& set) {
         if (t->components != expected_components)
             return "table " + std::to_string(k) + ": wrong component count";
         const std::string table = "table " + std::to_string(k);
+        const std::size_t dimensions = set.frame == TableFrame::cross_flow && k == 0 ? 3 : 4;
+        if (t->dimensions != dimensions)
+            return table + ": " + std::to_string(t->dimensions) + " axes (expected " +
+                   std::to_string(dimensions) + ")";
         std::size_t points = 1;
-        for (std::size_t a = 0; a < axis_count; ++a) {
+        for (std::size_t a = 0; a < dimensions; ++a) {
             const auto& b = t->axes[a].breakpoints();
             if (auto problem = axis_problem(b); !problem.empty())
                 return table + ": axis " + std::to_string(a) + ": " + problem;

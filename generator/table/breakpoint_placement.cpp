@@ -1,0 +1,112 @@
+#include "breakpoint_placement.hpp"
+
+#include "parallel_for.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace propload {
+
+void evaluate_nodes(const Propeller& propeller, const SteadyOptions& options,
+                    const std::vector<NodeKey>& nodes, std::map<NodeKey, ReferenceSample>& samples,
+                    int threads) {
+    std::vector<NodeKey> missing;
+    for (const auto& n : nodes) {
+        if (!samples.count(n)) missing.push_back(n);
+    }
+    std::sort(missing.begin(), missing.end());
+    missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+    std::vector<ReferenceSample> computed(missing.size());
+    parallel_for(missing.size(), threads, [&](std::size_t k) {
+        computed[k] = reference_sample(propeller, options, missing[k][0], missing[k][1],
+                                       missing[k][2]);
+    });
+    for (std::size_t k = 0; k < missing.size(); ++k)
+        samples.emplace(missing[k], computed[k]);
+}
+
+namespace {
+
+std::size_t points_of(const std::array<std::vector<double>, 3>& axes) {
+    return axes[0].size() * axes[1].size() * axes[2].size();
+}
+
+NodeKey node_on_line(std::size_t axis, double along, const std::pair<double, double>& line) {
+    NodeKey k{};
+    const std::size_t b = (axis + 1) % 3, c = (axis + 2) % 3;
+    k[axis] = along;
+    k[b] = line.first;
+    k[c] = line.second;
+    return k;
+}
+
+} // namespace
+
+Placement place_breakpoints(const Propeller& propeller, const SteadyOptions& options,
+                            const std::array<std::vector<double>, 3>& start, double target_error,
+                            std::size_t max_points, int threads) {
+    Placement result;
+    result.axes = start;
+    std::vector<NodeKey> grid;
+    for (const double a : start[0])
+        for (const double p : start[1])
+            for (const double c : start[2])
+                grid.push_back({a, p, c});
+    evaluate_nodes(propeller, options, grid, result.samples, threads);
+    std::vector<double> values;
+    for (const auto& n : grid)
+        values.insert(values.end(), result.samples.at(n).coefficients.begin(),
+                      result.samples.at(n).coefficients.end());
+    const auto range = component_ranges(values);
+
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+        const std::size_t b = (axis + 1) % 3, c = (axis + 2) % 3;
+        std::vector<std::pair<double, double>> lines;
+        for (const double vb : start[b])
+            for (const double vc : start[c])
+                lines.emplace_back(vb, vc);
+        const double smallest = (start[axis].back() - start[axis].front()) / 256.0;
+        std::vector<std::pair<double, double>> queue;
+        for (std::size_t i = 0; i + 1 < start[axis].size(); ++i)
+            queue.emplace_back(start[axis][i], start[axis][i + 1]);
+        while (!queue.empty() && !result.budget_reached) {
+            std::vector<NodeKey> midpoints;
+            for (const auto& [lo, hi] : queue)
+                for (const auto& line : lines)
+                    midpoints.push_back(node_on_line(axis, 0.5 * (lo + hi), line));
+            evaluate_nodes(propeller, options, midpoints, result.samples, threads);
+            std::vector<std::pair<double, double>> next;
+            for (const auto& [lo, hi] : queue) {
+                const double mid = 0.5 * (lo + hi);
+                double error = 0.0;
+                for (const auto& line : lines) {
+                    const auto& f0 = result.samples.at(node_on_line(axis, lo, line));
+                    const auto& f1 = result.samples.at(node_on_line(axis, hi, line));
+                    const auto& fm = result.samples.at(node_on_line(axis, mid, line));
+                    const double weight = f0.stalled || f1.stalled || fm.stalled ? 0.1 : 1.0;
+                    for (std::size_t k = 0; k < 6; ++k) {
+                        const double e = std::abs(fm.coefficients[k] -
+                                                  0.5 * (f0.coefficients[k] + f1.coefficients[k]));
+                        error = std::max(error, weight * e / range[k]);
+                    }
+                }
+                if (!(error > 0.5 * target_error) || hi - lo < 2.0 * smallest) continue;
+                auto grown = result.axes;
+                grown[axis].push_back(mid);
+                if (points_of(grown) > max_points) {
+                    result.budget_reached = true;
+                    break;
+                }
+                result.axes[axis].push_back(mid);
+                next.emplace_back(lo, mid);
+                next.emplace_back(mid, hi);
+            }
+            std::sort(result.axes[axis].begin(), result.axes[axis].end());
+            queue = std::move(next);
+        }
+    }
+    return result;
+}
+
+} // namespace propload

@@ -1,0 +1,49 @@
+#include "cross_flow_tables.hpp"
+
+#include "../model/stall.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace propload {
+
+OperatingPoint reference_operating_point(double j_axial, double pitch_rad, double j_cross) {
+    return {std::hypot(j_axial, j_cross), pitch_rad, std::atan2(j_cross, j_axial), 0.0};
+}
+
+ReferenceSample reference_sample(const Propeller& propeller, const SteadyOptions& options,
+                                 double j_axial, double pitch_rad, double j_cross) {
+    const OperatingPoint op = reference_operating_point(j_axial, pitch_rad, j_cross);
+    const auto r = propeller.steady(op, options);
+    ReferenceSample s;
+    std::copy(r.coefficients.begin(), r.coefficients.end(), s.coefficients.begin());
+    s.converged = r.converged();
+    s.stalled = ring_stalled_at_075R(propeller, op);
+    return s;
+}
+
+std::array<double, 6> component_ranges(const std::vector<double>& values) {
+    std::array<double, 6> low, high, range{};
+    low.fill(1e300);
+    high.fill(-1e300);
+    double in_plane[2] = {0.0, 0.0};
+    for (std::size_t p = 0; p + 6 <= values.size(); p += 6) {
+        for (std::size_t c = 0; c < 6; ++c) {
+            low[c] = std::min(low[c], values[p + c]);
+            high[c] = std::max(high[c], values[p + c]);
+        }
+        for (std::size_t pair = 0; pair < 2; ++pair)
+            in_plane[pair] = std::max(in_plane[pair],
+                                      std::hypot(values[p + 3 * pair + 1], values[p + 3 * pair + 2]));
+    }
+    for (std::size_t pair = 0; pair < 2; ++pair) {
+        range[3 * pair] = std::max(high[3 * pair] - low[3 * pair], 0.0);
+        range[3 * pair + 1] = range[3 * pair + 2] = 2.0 * in_plane[pair];
+    }
+    const double largest = *std::max_element(range.begin(), range.end());
+    for (auto& r : range)
+        r = std::max(r, 1e-6 * largest);
+    return range;
+}
+
+} // namespace propload

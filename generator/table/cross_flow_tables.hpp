@@ -1,0 +1,50 @@
+#pragma once
+// A table of format version 2 in memory (schemas/table-v2.md): the steady coefficients over
+// (J_axial, pitch, J_cross) and the unsteady derivatives over (J_axial, pitch, J_cross, freq),
+// in the reference frame where the cross-flow runs along +z (alpha = theta, beta = 0), with the
+// error the steady table achieves against the model at fresh random points.
+#include "../model/propeller.hpp"
+
+#include <array>
+#include <complex>
+#include <cstdint>
+#include <vector>
+
+namespace propload {
+
+// Per component, relative to its range (component_ranges), attached and stalled flow apart.
+struct AchievedError {
+    int samples[2] = {0, 0}; // attached, stalled
+    std::array<double, 6> rms[2] = {}, max[2] = {};
+};
+
+struct CrossFlowTables {
+    std::vector<double> j_axial, pitch_rad, j_cross; // steady axes
+    std::vector<double> steady;                      // [ja][pitch][jc][6]
+    std::vector<std::uint8_t> steady_status;
+    std::vector<double> unsteady_j_axial, unsteady_pitch_rad, unsteady_j_cross, freq;
+    std::vector<std::complex<double>> d_alpha, d_beta; // [ja][pitch][jc][freq][6]
+    std::vector<std::uint8_t> unsteady_status;
+    double target_error = 0.0; // 0: the axes as given
+    std::array<double, 6> component_range{};
+    AchievedError achieved;
+};
+
+// The operating point of a reference-frame node: J = |(J_axial, J_cross)|, alpha = theta.
+OperatingPoint reference_operating_point(double j_axial, double pitch_rad, double j_cross);
+
+// The steady model at a node of the reference frame.
+struct ReferenceSample {
+    std::array<double, 6> coefficients{};
+    bool converged = false, stalled = false;
+};
+ReferenceSample reference_sample(const Propeller& propeller, const SteadyOptions& options,
+                                 double j_axial, double pitch_rad, double j_cross);
+
+// The range of each component over every inflow direction, from reference-frame values (6 per
+// point): max - min for CFx and CMx; for the in-plane pairs, which the rotation turns through
+// every direction, twice the largest magnitude of (CFy, CFz) or (CMy, CMz). A range below 1e-6
+// of the largest is raised to that floor (a component zero by symmetry).
+std::array<double, 6> component_ranges(const std::vector<double>& values);
+
+} // namespace propload

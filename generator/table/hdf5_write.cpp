@@ -1,0 +1,48 @@
+#include "hdf5_write.hpp"
+
+#include "../io/input_error.hpp"
+
+#include <cerrno>
+#include <cstring>
+
+namespace propload::hdf5 {
+
+std::string system_reason() {
+    const int e = errno;
+    return e == EFBIG || e == ENOSPC || e == EDQUOT || e == EIO || e == EACCES || e == EROFS
+               ? std::string(": ") + std::strerror(e)
+               : std::string();
+}
+
+void check(herr_t status, const std::string& what) {
+    if (status < 0) throw InputError("HDF5: " + what + " failed" + system_reason());
+}
+
+Id complex_type() {
+    Id type(H5Tcreate(H5T_COMPOUND, 2 * sizeof(double)), H5Tclose);
+    H5Tinsert(type.get(), "r", 0, H5T_NATIVE_DOUBLE);
+    H5Tinsert(type.get(), "i", sizeof(double), H5T_NATIVE_DOUBLE);
+    return type;
+}
+
+void write_string_attribute(hid_t object, const char* name, const std::string& value) {
+    Id type(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(type.get(), H5T_VARIABLE);
+    H5Tset_cset(type.get(), H5T_CSET_UTF8);
+    Id space(H5Screate(H5S_SCALAR), H5Sclose);
+    if (H5Aexists(object, name) > 0) H5Adelete(object, name);
+    Id attribute(H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                 H5Aclose);
+    const char* text = value.c_str();
+    check(H5Awrite(attribute.get(), type.get(), &text), std::string("writing attribute ") + name);
+}
+
+void write_number_attribute(hid_t object, const char* name, hid_t type, const void* values,
+                            hsize_t count) {
+    Id space(count == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &count, nullptr), H5Sclose);
+    if (H5Aexists(object, name) > 0) H5Adelete(object, name);
+    Id attribute(H5Acreate2(object, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    check(H5Awrite(attribute.get(), type, values), std::string("writing attribute ") + name);
+}
+
+} // namespace propload::hdf5

@@ -1,0 +1,89 @@
+#pragma once
+// The rotor's symmetry (README, "Axes and signs"; schemas/table-v2.md): the loads depend on the
+// advance ratio's axial part J_axial = u/(nD) and its cross-flow part J_cross = sqrt(v^2 +
+// w^2)/(nD), and the direction of the cross-flow in the disk plane only turns the four in-plane
+// components about x. A version 2 table holds them in its reference frame, where the cross-flow
+// wind runs along +z (alpha = theta, beta = 0); these functions take a query there and bring
+// the result back. Inline: the hot path of every lookup. No trigonometry on the velocity path.
+#include <cmath>
+#include <cstddef>
+
+namespace propload::rt {
+
+struct WindDirection {
+    double j_axial = 0.0, j_cross = 0.0; // J cos(theta) and J sin(theta)
+    double ey = 0.0, ez = 1.0; // unit direction of the cross-flow wind in the disk plane (y, z)
+};
+
+// (u, v, w): the propeller's velocity through the air in axes x forward along the shaft, y
+// right, z down (a simulator's body axes); inverse_nd = 1 / (n D). The relative wind in the
+// propeller axes of the thesis (y left, z up) is then (-u, v, w): y and z change sign twice.
+inline WindDirection wind_of_velocity(double u, double v, double w, double inverse_nd) {
+    WindDirection d;
+    d.j_axial = u * inverse_nd;
+    const double vy = v * inverse_nd, vz = w * inverse_nd;
+    d.j_cross = std::sqrt(vy * vy + vz * vz);
+    if (d.j_cross > 0.0) {
+        const double inverse = 1.0 / d.j_cross;
+        d.ey = vy * inverse;
+        d.ez = vz * inverse;
+    }
+    return d;
+}
+
+// From the angles: (u, v, w) = J (cos(alpha) cos(beta), sin(beta), cos(beta) sin(alpha)), the
+// relative wind of eqs. 2.10-2.12 with n D = 1.
+inline WindDirection wind_of_angles(double J, double alpha, double beta) {
+    const double cb = std::cos(beta);
+    return wind_of_velocity(J * cb * std::cos(alpha), J * std::sin(beta), J * cb * std::sin(alpha),
+                            1.0);
+}
+
+// Turns the six components (CFx CFy CFz CMx CMy CMz, each `stride` doubles apart; the unsteady
+// tables interleave re and im) from the reference frame to the wind's: the rotation about x
+// that takes +z to (ey, ez).
+inline void rotate_from_reference(const double* reference, const WindDirection& d, double* out,
+                                  std::size_t stride = 1) {
+    for (std::size_t pair = 0; pair < 2; ++pair) {
+        const std::size_t x = 3 * pair * stride, y = x + stride, z = y + stride;
+        const double ry = reference[y], rz = reference[z];
+        out[x] = reference[x];
+        out[y] = ry * d.ez + rz * d.ey;
+        out[z] = rz * d.ez - ry * d.ey;
+    }
+}
+
+// The chain rule from the reference derivatives to those with respect to alpha and beta: the
+// relative wind's unit vector q = (-cos(b) cos(a), sin(b), cos(b) sin(a)) moves, per radian of
+// alpha or beta, along dq/da = (cos(b) sin(a), 0, cos(b) cos(a)) and dq/db = (sin(b) cos(a),
+// cos(b), -sin(b) sin(a)); its projections on the reference directions, turned into the wind's
+// frame, t_theta = (sin(theta), cos(theta) ey, cos(theta) ez) (the reference alpha) and t_psi =
+// (0, ez, -ey) (the reference beta), weigh the two reference derivatives.
+struct AngleChain {
+    WindDirection wind;
+    double alpha_theta = 1.0, alpha_psi = 0.0, beta_theta = 0.0, beta_psi = 1.0;
+};
+
+inline AngleChain angle_chain(double J, double alpha, double beta) {
+    const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta),
+                 sb = std::sin(beta);
+    AngleChain c;
+    c.wind = wind_of_velocity(J * cb * ca, J * sb, J * cb * sa, 1.0);
+    const double qy = sb, qz = cb * sa, cos_theta = cb * ca;
+    const double sin_theta = std::sqrt(qy * qy + qz * qz);
+    // The direction of the cross-flow from the angles, so that it is defined at J = 0 too.
+    double ey = 0.0, ez = 1.0;
+    if (sin_theta > 0.0) {
+        ey = qy / sin_theta;
+        ez = qz / sin_theta;
+    }
+    c.wind.ey = ey;
+    c.wind.ez = ez;
+    c.alpha_theta = cb * sa * sin_theta + cb * ca * cos_theta * ez;
+    c.alpha_psi = -cb * ca * ey;
+    c.beta_theta = sb * ca * sin_theta + cos_theta * (cb * ey - sb * sa * ez);
+    c.beta_psi = cb * ez + sb * sa * ey;
+    return c;
+}
+
+} // namespace propload::rt
