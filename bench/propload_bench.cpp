@@ -2,11 +2,14 @@
 // A small harness: each measurement is repeated (after a warm-up) and the median is reported.
 //
 // usage: propload_bench --case CASE.xml --table TABLE.h5 [--grid GRID.xml] [--json] [--points N]
+//        [--sample-table OTHER.h5]   (draw the random points of the error from OTHER's domain, so
+//                                     that two tables are compared at the same points)
 #include "io/case_file.hpp"
 #include "model/stall.hpp"
 #include "model/unsteady.hpp"
 #include "propload/runtime.h"
 #include "table/grid_spec.hpp"
+#include "table/cross_flow_generator.hpp"
 #include "table/table_generator.hpp"
 #include "thread_cpu_time.hpp"
 
@@ -15,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <random>
@@ -66,12 +70,74 @@ Axes steady_axes(const propload_rt_table* t) {
     return axes;
 }
 
+// Random operating points (J, pitch, alpha, beta) of a table's domain: the box of its axes for
+// version 1; for version 2 the box of (J_axial, pitch, J_cross) with the cross-flow in a random
+// direction of the disk plane, i.e. every inflow direction up to the largest incidence.
+std::vector<OperatingPoint> random_points(const propload_rt_table* t, int count,
+                                          std::uint64_t seed) {
+    const Axes axes = steady_axes(t);
+    std::mt19937_64 rng(seed);
+    const auto uniform_in = [&](const std::vector<double>& b) {
+        return b.size() == 1 ? b[0]
+                             : std::uniform_real_distribution<double>(b.front(), b.back())(rng);
+    };
+    std::vector<OperatingPoint> points;
+    for (int k = 0; k < count; ++k) {
+        if (propload_rt_format_version(t) == 1) {
+            points.push_back({uniform_in(axes.a[0]), uniform_in(axes.a[1]), uniform_in(axes.a[2]),
+                              uniform_in(axes.a[3])});
+            continue;
+        }
+        const double ja = uniform_in(axes.a[0]), pitch = uniform_in(axes.a[1]),
+                     jc = uniform_in(axes.a[2]);
+        const double psi = std::uniform_real_distribution<double>(0.0, 2.0 * M_PI)(rng);
+        const double v = jc * std::cos(psi), w = jc * std::sin(psi), J = std::hypot(ja, jc);
+        points.push_back({J, pitch, std::atan2(w, ja), J > 0.0 ? std::asin(v / J) : 0.0});
+    }
+    return points;
+}
+
+// The range of each component over the table's nodes: max - min, and for a version 2 table's
+// in-plane pairs, which its lookups turn through every direction, twice the largest magnitude.
+std::array<double, 6> component_ranges(const propload_rt_table* t) {
+    const Axes axes = steady_axes(t);
+    const bool v2 = propload_rt_format_version(t) == 2;
+    std::array<double, 6> low, high, range{};
+    low.fill(1e300);
+    high.fill(-1e300);
+    double in_plane[2] = {0.0, 0.0};
+    const std::vector<double> single{0.0};
+    for (const double j : axes.a[0])
+        for (const double p : axes.a[1])
+            for (const double a : axes.a[2])
+                for (const double b : v2 ? single : axes.a[3]) {
+                    double c[6];
+                    if (v2)
+                        propload_rt_steady_velocity(t, p, j, 0.0, a, 1.0, 1.0, c);
+                    else
+                        propload_rt_steady(t, j, p, a, b, c);
+                    for (int k = 0; k < 6; ++k) {
+                        low[k] = std::min(low[k], c[k]);
+                        high[k] = std::max(high[k], c[k]);
+                    }
+                    for (int pair = 0; pair < 2; ++pair)
+                        in_plane[pair] = std::max(in_plane[pair],
+                                                  std::hypot(c[3 * pair + 1], c[3 * pair + 2]));
+                }
+    for (int k = 0; k < 6; ++k)
+        range[k] = v2 && k % 3 != 0 ? 2.0 * in_plane[k / 3] : high[k] - low[k];
+    const double largest = *std::max_element(range.begin(), range.end());
+    for (auto& r : range)
+        r = std::max(r, 1e-6 * largest);
+    return range;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string case_path, table_path, grid_path;
+    std::string case_path, table_path, grid_path, sample_path;
     bool json = false;
-    int points = 200;
+    int points = 2000;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -83,11 +149,13 @@ int main(int argc, char** argv) {
             grid_path = next();
         else if (a == "--json")
             json = true;
+        else if (a == "--sample-table")
+            sample_path = next();
         else if (a == "--points")
             points = std::stoi(next());
         else {
             std::fprintf(stderr, "usage: propload_bench --case CASE.xml --table TABLE.h5 [--grid "
-                                 "GRID.xml] [--json] [--points N]\n");
+                                 "GRID.xml] [--json] [--points N] [--sample-table OTHER.h5]\n");
             return 2;
         }
     }
@@ -104,23 +172,40 @@ int main(int argc, char** argv) {
         return 2;
     }
     const Axes axes = steady_axes(table);
-    std::mt19937_64 rng(2026);
-    const auto uniform_in = [&](const std::vector<double>& b) {
-        return b.size() == 1 ? b[0]
-                             : std::uniform_real_distribution<double>(b.front(), b.back())(rng);
-    };
+    const bool v2 = propload_rt_format_version(table) == 2;
+    propload_rt_table* sample_table = table;
+    if (!sample_path.empty() &&
+        propload_rt_open(sample_path.c_str(), &sample_table, err, sizeof err) != 0) {
+        std::fprintf(stderr, "propload_bench: %s\n", err);
+        return 2;
+    }
 
-    // 1. Steady lookup at random points.
+    // 1. Steady lookup at random points: the velocity-vector entry (n D = 50: n 25 rev/s, D 2 m)
+    // and the angles entry.
     constexpr int lookups = 200000;
-    std::vector<double> J(lookups), P(lookups), A(lookups), B(lookups), out(6 * lookups);
+    constexpr double n_rev = 25.0, diameter = 2.0, nd = n_rev * diameter;
+    const auto where = random_points(table, lookups, 2026);
+    std::vector<double> J(lookups), P(lookups), A(lookups), B(lookups), U(lookups), V(lookups),
+        W(lookups), N(lookups, n_rev), out(6 * lookups);
     for (int k = 0; k < lookups; ++k) {
-        J[k] = uniform_in(axes.a[0]);
-        P[k] = uniform_in(axes.a[1]);
-        A[k] = uniform_in(axes.a[2]);
-        B[k] = uniform_in(axes.a[3]);
+        J[k] = where[k].advance_ratio;
+        P[k] = where[k].pitch_rad;
+        A[k] = where[k].alpha_rad;
+        B[k] = where[k].beta_rad;
+        const double cb = std::cos(B[k]);
+        U[k] = nd * J[k] * cb * std::cos(A[k]);
+        V[k] = nd * J[k] * std::sin(B[k]);
+        W[k] = nd * J[k] * cb * std::sin(A[k]);
     }
     volatile double sink = 0.0;
     const double steady_lookup = time_median(9, lookups, [&] {
+        double c[6];
+        for (int k = 0; k < lookups; ++k) {
+            propload_rt_steady_velocity(table, P[k], U[k], V[k], W[k], n_rev, diameter, c);
+            sink = sink + c[0];
+        }
+    });
+    const double steady_lookup_angles = time_median(9, lookups, [&] {
         double c[6];
         for (int k = 0; k < lookups; ++k) {
             propload_rt_steady(table, J[k], P[k], A[k], B[k], c);
@@ -128,41 +213,45 @@ int main(int argc, char** argv) {
         }
     });
     // 2. With the hint, along a smooth trajectory (1 kHz samples of a slow manoeuvre).
-    std::vector<double> tj(lookups), tp(lookups), ta(lookups), tb(lookups);
+    std::vector<double> tp(lookups), tu(lookups), tv(lookups), tw(lookups);
+    const auto mid_of = [&](int axis) { return 0.5 * (axes.a[axis].front() + axes.a[axis].back()); };
+    const auto half_of = [&](int axis) {
+        return 0.5 * (axes.a[axis].back() - axes.a[axis].front());
+    };
     for (int k = 0; k < lookups; ++k) {
         const double s = k * 1e-3;
-        const auto mid = [&](int axis, double amplitude, double w) {
-            const auto& b = axes.a[axis];
-            return 0.5 * (b.front() + b.back()) +
-                   amplitude * 0.5 * (b.back() - b.front()) * std::sin(w * s);
-        };
-        tj[k] = mid(0, 0.8, 0.05);
-        tp[k] = mid(1, 0.5, 0.02);
-        ta[k] = mid(2, 0.9, 0.7);
-        tb[k] = mid(3, 0.9, 0.3);
+        const double j = mid_of(0) + 0.8 * half_of(0) * std::sin(0.05 * s);
+        const double a = v2 ? 0.5 * std::sin(0.7 * s) : mid_of(2) + 0.9 * half_of(2) * std::sin(0.7 * s);
+        const double b = v2 ? 0.3 * std::sin(0.3 * s) : mid_of(3) + 0.9 * half_of(3) * std::sin(0.3 * s);
+        tp[k] = mid_of(1) + 0.5 * half_of(1) * std::sin(0.02 * s);
+        tu[k] = nd * j * std::cos(b) * std::cos(a);
+        tv[k] = nd * j * std::sin(b);
+        tw[k] = nd * j * std::cos(b) * std::sin(a);
     }
     const double hinted = time_median(9, lookups, [&] {
         propload_rt_hint hint{};
         double c[6];
         for (int k = 0; k < lookups; ++k) {
-            propload_rt_steady_hinted(table, &hint, tj[k], tp[k], ta[k], tb[k], c);
+            propload_rt_steady_velocity_hinted(table, &hint, tp[k], tu[k], tv[k], tw[k], n_rev,
+                                               diameter, c);
             sink = sink + c[0];
         }
     });
-    // 3. Batch throughput.
+    // 3. Batch throughput (velocity entry).
     const double batch = time_median(9, lookups, [&] {
-        propload_rt_steady_batch(table, lookups, J.data(), P.data(), A.data(), B.data(), out.data(),
-                                 nullptr);
+        propload_rt_steady_velocity_batch(table, lookups, P.data(), U.data(), V.data(), W.data(),
+                                          N.data(), diameter, out.data(), nullptr);
     });
-    // 4. Unsteady lookup.
-    double unsteady_lookup = 0.0;
+    // 4. Unsteady lookup: one derivative (one table) at beta = 0, and both at any (alpha, beta).
+    double unsteady_lookup = 0.0, unsteady_both = 0.0;
     const std::size_t nfreq = propload_rt_axis(table, 1, 3, nullptr, 0);
     if (nfreq > 0) {
         std::vector<double> f(nfreq);
         propload_rt_axis(table, 1, 3, f.data(), nfreq);
+        std::mt19937_64 rng(7);
         std::vector<double> F(lookups);
         for (auto& v : F)
-            v = uniform_in(f);
+            v = std::uniform_real_distribution<double>(f.front(), f.back())(rng);
         unsteady_lookup = time_median(9, lookups, [&] {
             double re[6], im[6];
             for (int k = 0; k < lookups; ++k) {
@@ -170,12 +259,20 @@ int main(int argc, char** argv) {
                 sink = sink + re[0];
             }
         });
+        if (v2)
+            unsteady_both = time_median(9, lookups, [&] {
+                double ar[6], ai[6], br[6], bi[6];
+                for (int k = 0; k < lookups; ++k) {
+                    propload_rt_unsteady_derivatives(table, J[k], P[k], A[k], B[k], F[k], ar, ai,
+                                                     br, bi);
+                    sink = sink + ar[0] + br[0];
+                }
+            });
     }
     // 5. Direct evaluation at the default tolerance (1e-5), axial and inclined; unsteady.
     const SteadyOptions defaults;
-    const auto mid = [&](int axis) { return 0.5 * (axes.a[axis].front() + axes.a[axis].back()); };
-    const OperatingPoint axial{mid(0), mid(1), 0.0, 0.0};
-    const OperatingPoint inclined{mid(0), mid(1), 10.0 * M_PI / 180.0, 0.0};
+    const OperatingPoint axial{mid_of(0), mid_of(1), 0.0, 0.0};
+    const OperatingPoint inclined{mid_of(0), mid_of(1), 10.0 * M_PI / 180.0, 0.0};
     const double direct_axial =
         time_median(21, 1, [&] { sink = sink + prop.steady(axial, defaults).coefficients[0]; });
     const double direct_inclined =
@@ -188,22 +285,9 @@ int main(int argc, char** argv) {
     });
     const long sections_inclined = prop.steady(inclined, defaults).counts.sections;
 
-    // 6. Table error against direct evaluation at random points inside the domain, with the
-    // table's own tolerance, relative to each component's range in the table.
-    double low[6], high[6];
-    std::fill(low, low + 6, 1e300);
-    std::fill(high, high + 6, -1e300);
-    for (const double j : axes.a[0])
-        for (const double p : axes.a[1])
-            for (const double a : axes.a[2])
-                for (const double b : axes.a[3]) {
-                    double c[6];
-                    propload_rt_steady(table, j, p, a, b, c);
-                    for (int k = 0; k < 6; ++k) {
-                        low[k] = std::min(low[k], c[k]);
-                        high[k] = std::max(high[k], c[k]);
-                    }
-                }
+    // 6. Table error against direct evaluation at random points of the domain (of the table, or
+    // of --sample-table), with the table's own tolerance, relative to each component's range.
+    const auto range = component_ranges(table);
     SteadyOptions table_options;
     if (!grid_path.empty())
         table_options.integration.tolerance = read_grid_spec(grid_path).tolerance;
@@ -211,10 +295,7 @@ int main(int argc, char** argv) {
         double max[6] = {}, sq[6] = {};
         int n = 0;
     } attached_errors, stalled_errors;
-    std::vector<OperatingPoint> samples;
-    for (int k = 0; k < points; ++k)
-        samples.push_back({uniform_in(axes.a[0]), uniform_in(axes.a[1]), uniform_in(axes.a[2]),
-                           uniform_in(axes.a[3])});
+    const std::vector<OperatingPoint> samples = random_points(sample_table, points, 4242);
     std::vector<std::array<double, 6>> direct(samples.size());
     std::vector<char> is_attached(samples.size());
     {
@@ -225,19 +306,13 @@ int main(int argc, char** argv) {
                 for (std::size_t s; (s = next++) < samples.size();) {
                     const auto c = prop.steady(samples[s], table_options).coefficients;
                     std::copy(c.begin(), c.end(), direct[s].begin());
-                    is_attached[s] = !stalled_at_075R(prop, samples[s]);
+                    is_attached[s] = !ring_stalled_at_075R(prop, samples[s]);
                 }
             });
         }
         for (auto& t : pool)
             t.join();
     }
-    const double largest_range = [&] {
-        double r = 0.0;
-        for (int k = 0; k < 6; ++k)
-            r = std::max(r, high[k] - low[k]);
-        return r;
-    }();
     for (std::size_t s = 0; s < samples.size(); ++s) {
         double c[6];
         propload_rt_steady(table, samples[s].advance_ratio, samples[s].pitch_rad,
@@ -245,43 +320,60 @@ int main(int argc, char** argv) {
         auto& e = is_attached[s] ? attached_errors : stalled_errors;
         ++e.n;
         for (int k = 0; k < 6; ++k) {
-            const double range = std::max(high[k] - low[k], 1e-6 * largest_range);
-            const double d = std::abs(c[k] - direct[s][k]) / range;
+            const double d = std::abs(c[k] - direct[s][k]) / range[k];
             e.max[k] = std::max(e.max[k], d);
             e.sq[k] += d * d;
         }
     }
     const auto rms = [](const Errors& e, int k) { return e.n ? std::sqrt(e.sq[k] / e.n) : 0.0; };
-    double attached_rms_worst = 0.0, attached_max_worst = 0.0;
+    double attached_rms_worst = 0.0, attached_max_worst = 0.0, stalled_rms_worst = 0.0;
     for (int k = 0; k < 6; ++k) {
         attached_rms_worst = std::max(attached_rms_worst, rms(attached_errors, k));
         attached_max_worst = std::max(attached_max_worst, attached_errors.max[k]);
+        stalled_rms_worst = std::max(stalled_rms_worst, rms(stalled_errors, k));
     }
+    std::size_t table_points = 1;
+    for (int k = 0; k < (v2 ? 3 : 4); ++k)
+        table_points *= axes.a[k].size();
+    const auto table_bytes = static_cast<long long>(std::filesystem::file_size(table_path));
 
     // 7. Generator scaling: points per second with 1 and 2 threads on a small grid.
     double generate_1 = 0.0, generate_2 = 0.0;
     if (!grid_path.empty()) {
         GridSpec small = read_grid_spec(grid_path);
-        small.advance_ratio.resize(std::min<std::size_t>(small.advance_ratio.size(), 4));
+        auto& first = small.format_version == 2 ? small.j_axial : small.advance_ratio;
+        first.resize(std::min<std::size_t>(first.size(), 4));
         small.unsteady = false;
-        const double npoints = static_cast<double>(row_count(small) * small.beta_rad.size());
+        small.target_error = 0.0;
+        const double npoints = static_cast<double>(
+            small.format_version == 2
+                ? small.j_axial.size() * small.pitch_rad.size() * small.j_cross.size()
+                : row_count(small) * small.beta_rad.size());
         for (const int threads : {1, 2}) {
             GenerateSettings s;
             s.threads = threads;
             s.progress = false;
             s.error_samples = 0;
+            s.achieved_error_points = 0;
             TableProvenance p;
-            const auto r = generate_table(prop, small, "/tmp/propload_bench_scaling.h5", p, s);
+            const auto r =
+                small.format_version == 2
+                    ? generate_cross_flow_table(prop, small, "/tmp/propload_bench_scaling.h5", p, s)
+                    : generate_table(prop, small, "/tmp/propload_bench_scaling.h5", p, s);
             (threads == 1 ? generate_1 : generate_2) = npoints / r.seconds;
         }
     }
+    if (sample_table != table) propload_rt_close(sample_table);
     propload_rt_close(table);
 
     const double speedup = direct_inclined / steady_lookup;
     if (json) {
         std::printf(
-            "{\"steady_lookup_ns\": %.2f, \"steady_lookup_hint_ns\": %.2f, \"unsteady_lookup_ns\": "
-            "%.2f, "
+            "{\"steady_lookup_ns\": %.2f, \"steady_lookup_angles_ns\": %.2f, "
+            "\"steady_lookup_hint_ns\": %.2f, \"unsteady_lookup_ns\": %.2f, "
+            "\"unsteady_lookup_both_ns\": %.2f, \"table_format_version\": %d, "
+            "\"table_rel_rms_error_random\": %.4g, \"table_rel_max_error_random\": %.4g, "
+            "\"table_points\": %zu, \"table_bytes\": %lld, "
             "\"batch_lookups_per_s\": %.4g, \"direct_steady_axial_us\": %.1f, "
             "\"direct_steady_inclined_us\": %.1f, "
             "\"direct_unsteady_us\": %.1f, \"speedup_steady\": %.4g, \"table_rel_rms_error\": "
@@ -292,25 +384,25 @@ int main(int argc, char** argv) {
             "\"generate_points_per_s_1_thread\": %.2f, "
             "\"generate_points_per_s_2_threads\": %.2f, \"machine\": \"%s, %u cores\", \"table\": "
             "\"%s\", \"case\": \"%s\"}\n",
-            steady_lookup * 1e9, hinted * 1e9, unsteady_lookup * 1e9, 1.0 / batch,
+            steady_lookup * 1e9, steady_lookup_angles * 1e9, hinted * 1e9, unsteady_lookup * 1e9,
+            unsteady_both * 1e9, v2 ? 2 : 1, attached_rms_worst, attached_max_worst, table_points,
+            table_bytes, 1.0 / batch,
             direct_axial * 1e6, direct_inclined * 1e6, direct_unsteady * 1e6, speedup,
-            attached_rms_worst, attached_max_worst,
-            [&] {
-                double w = 0;
-                for (int k = 0; k < 6; ++k)
-                    w = std::max(w, rms(stalled_errors, k));
-                return w;
-            }(),
+            attached_rms_worst, attached_max_worst, stalled_rms_worst,
             attached_errors.n, stalled_errors.n, sections_inclined, generate_1, generate_2,
             cpu_model().c_str(), std::thread::hardware_concurrency(), table_path.c_str(),
             case_path.c_str());
     } else {
         std::printf("machine: %s, %u cores\ntable: %s\n", cpu_model().c_str(),
                     std::thread::hardware_concurrency(), table_path.c_str());
-        std::printf("steady lookup, random points      %10.1f ns (median)\n", steady_lookup * 1e9);
+        std::printf("table: format version %d, %zu steady points, %lld bytes\n", v2 ? 2 : 1,
+                    table_points, table_bytes);
+        std::printf("steady lookup, velocity, random   %10.1f ns (median)\n", steady_lookup * 1e9);
+        std::printf("steady lookup, angles, random     %10.1f ns\n", steady_lookup_angles * 1e9);
         std::printf("steady lookup, hint, trajectory   %10.1f ns\n", hinted * 1e9);
         std::printf("batch throughput                  %10.3g lookups/s\n", 1.0 / batch);
-        std::printf("unsteady lookup                   %10.1f ns\n", unsteady_lookup * 1e9);
+        std::printf("unsteady lookup, one derivative   %10.1f ns\n", unsteady_lookup * 1e9);
+        std::printf("unsteady lookup, both, any a, b   %10.1f ns\n", unsteady_both * 1e9);
         std::printf("direct steady, axial              %10.1f us\n", direct_axial * 1e6);
         std::printf("direct steady, alpha 10 deg       %10.1f us (%ld section solves)\n",
                     direct_inclined * 1e6, sections_inclined);

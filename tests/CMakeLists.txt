@@ -24,6 +24,7 @@ propload_test(test_runtime_lookup)
 propload_test(test_runtime_tables)
 propload_test(test_runtime_hostile)
 propload_test(test_converged_is_finite)
+propload_test(test_cross_flow_table)
 
 # The CLI: exit codes and messages (tests/cli/expect.sh CODE REGEX -- command...).
 set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)

@@ -242,6 +242,17 @@ int run_inspect(int argc, char** argv) {
                 o.number(d.name + ":error_relative_max_" + std::to_string(j),
                          d.error_relative_max[j]);
             }
+            for (int regime = 0; regime < 2; ++regime) {
+                const std::string flow = regime == 0 ? "attached" : "stalled";
+                if (d.achieved_rms[regime].empty()) continue;
+                o.integer(d.name + ":achieved_samples_" + flow, d.achieved_samples[regime]);
+                for (std::size_t j = 0; j < d.achieved_rms[regime].size(); ++j) {
+                    o.number(d.name + ":achieved_rms_" + flow + "_" + std::to_string(j),
+                             d.achieved_rms[regime][j]);
+                    o.number(d.name + ":achieved_max_" + flow + "_" + std::to_string(j),
+                             d.achieved_max[regime][j]);
+                }
+            }
         }
         if (check) o.boolean("valid", problem.empty()).text("problem", problem);
         std::cout << o.str() << '\n';
@@ -252,7 +263,7 @@ int run_inspect(int argc, char** argv) {
                     s.program_version.c_str(), s.creation_time.c_str(), s.case_name.c_str(),
                     s.case_sha256.substr(0, 16).c_str(), s.options.c_str());
         for (const auto& a : s.axes) {
-            std::printf("  axis %-6s %4zu points  [%g, %g] %s\n", a.name.c_str(), a.values.size(),
+            std::printf("  axis %-17s %5zu points  [%g, %g] %s\n", a.name.c_str(), a.values.size(),
                         a.values.empty() ? 0.0 : a.values.front(),
                         a.values.empty() ? 0.0 : a.values.back(), a.units.c_str());
         }
@@ -266,10 +277,25 @@ int run_inspect(int argc, char** argv) {
                     std::printf(" %.2e", v);
                 std::printf("\n");
             }
+            for (int regime = 0; regime < 2; ++regime) {
+                if (d.achieved_rms[regime].empty()) continue;
+                std::printf("  %-22s achieved error, %s flow, %d random points (relative to each "
+                            "component's range; target %g)\n",
+                            "", regime == 0 ? "attached" : "stalled", d.achieved_samples[regime],
+                            d.target_error);
+                for (const auto* kind : {&d.achieved_rms[regime], &d.achieved_max[regime]}) {
+                    std::printf("  %-22s   %s", "", kind == &d.achieved_rms[regime] ? "rms" : "max");
+                    for (const double v : *kind)
+                        std::printf(" %.2e", v);
+                    std::printf("\n");
+                }
+            }
         }
         if (check)
             std::printf("  check: %s\n",
-                        problem.empty() ? "valid table, format version 1" : problem.c_str());
+                        problem.empty() ? (s.schema_version == 2 ? "valid table, format version 2"
+                                                                 : "valid table, format version 1")
+                                        : problem.c_str());
     }
     if (check && !problem.empty()) {
         std::cerr << "propload inspect: " << problem << '\n';

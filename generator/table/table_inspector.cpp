@@ -6,6 +6,7 @@
 #include "hdf5_storage.hpp"
 #include "table_file.hpp"
 #include "table_format_v1.hpp"
+#include "table_format_v2.hpp"
 #include "table_limits.hpp"
 
 #include <hdf5.h>
@@ -15,6 +16,30 @@ namespace propload {
 namespace {
 
 namespace v1 = table_v1;
+namespace v2 = table_v2;
+
+// One axis, shown empty when it cannot be read; `shown` is its name in the summary.
+TableSummary::Axis read_axis(hid_t file, const std::string& group, const char* name,
+                             const std::string& shown) {
+    TableSummary::Axis axis{shown, "", {}};
+    const std::string path = group + "/" + name;
+    if (H5Lexists(file, group.c_str(), H5P_DEFAULT) <= 0 ||
+        H5Lexists(file, path.c_str(), H5P_DEFAULT) <= 0)
+        return axis;
+    const hid_t d = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+    const hid_t space = H5Dget_space(d);
+    axis.units = rt::read_string_attribute(d, "units").value_or("");
+    const hssize_t n = H5Sget_simple_extent_npoints(space);
+    if (n > 0 && static_cast<std::size_t>(n) <= rt::max_axis_points &&
+        rt::storage_problem(d).empty()) { // else shown empty
+        axis.values.resize(static_cast<std::size_t>(n));
+        if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, axis.values.data()) < 0)
+            axis.values.clear();
+    }
+    H5Sclose(space);
+    H5Dclose(d);
+    return axis;
+}
 
 } // namespace
 
@@ -43,26 +68,18 @@ TableSummary summarise_table(const std::string& path) {
     if (const auto twist = rt::read_double_attribute(file, "blade_angle_075R_at_zero_pitch");
         twist.size() == 1)
         s.blade_angle_075R_at_zero_pitch_rad = twist[0];
-    for (int a = 0; a < 5; ++a) {
-        const std::string name = std::string(v1::axes_group) + "/" + v1::axis_names[a];
-        if (H5Lexists(file, v1::axes_group, H5P_DEFAULT) <= 0 ||
-            H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
-            continue;
-        const hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
-        const hid_t space = H5Dget_space(d);
-        TableSummary::Axis axis{
-            v1::axis_names[a], rt::read_string_attribute(d, "units").value_or(""), {}};
-        const hssize_t n = H5Sget_simple_extent_npoints(space);
-        if (n > 0 && static_cast<std::size_t>(n) <= rt::max_axis_points &&
-            rt::storage_problem(d).empty()) { // else shown empty
-            axis.values.resize(static_cast<std::size_t>(n));
-            if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, axis.values.data()) <
-                0)
-                axis.values.clear();
+    if (s.schema_version == v2::schema_version) {
+        for (const char* group : {v1::steady_group, v1::unsteady_group}) {
+            for (const char* name : v2::axis_names) {
+                auto axis = read_axis(file, group, name, std::string(group + 1) + "/" + name);
+                if (!axis.values.empty() || !axis.units.empty()) s.axes.push_back(axis);
+            }
         }
-        H5Sclose(space);
-        H5Dclose(d);
-        s.axes.push_back(axis);
+    } else {
+        for (const char* name : v1::axis_names) {
+            auto axis = read_axis(file, v1::axes_group, name, name);
+            if (!axis.values.empty() || !axis.units.empty()) s.axes.push_back(axis);
+        }
     }
     const std::pair<const char*, const char*> sets[3] = {
         {v1::steady_coefficients, v1::steady_status},
@@ -80,6 +97,15 @@ TableSummary summarise_table(const std::string& path) {
             rt::read_integer_attribute(d, "interpolation_error_samples").value_or(0));
         ds.error_relative_max = rt::read_double_attribute(d, "interpolation_error_relative_max");
         ds.error_relative_rms = rt::read_double_attribute(d, "interpolation_error_relative_rms");
+        if (const auto target = rt::read_double_attribute(d, v2::attr_target_error);
+            target.size() == 1)
+            ds.target_error = target[0];
+        for (int regime = 0; regime < 2; ++regime) {
+            ds.achieved_samples[regime] = static_cast<int>(
+                rt::read_integer_attribute(d, v2::attr_achieved_samples[regime]).value_or(0));
+            ds.achieved_rms[regime] = rt::read_double_attribute(d, v2::attr_achieved_rms[regime]);
+            ds.achieved_max[regime] = rt::read_double_attribute(d, v2::attr_achieved_max[regime]);
+        }
         H5Dclose(d);
         if (H5Lexists(file, status, H5P_DEFAULT) > 0) {
             const hid_t st = H5Dopen2(file, status, H5P_DEFAULT);

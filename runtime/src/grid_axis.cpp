@@ -58,29 +58,11 @@ GridAxis::GridAxis(std::vector<double> breakpoints) : breakpoints_(std::move(bre
     }
 }
 
-unsigned GridAxis::search(double x, unsigned* hint, unsigned* comparisons) const {
+unsigned GridAxis::bisect(double x, unsigned* hint, unsigned* comparisons) const {
     const unsigned last_cell = static_cast<unsigned>(breakpoints_.size() - 2);
     unsigned count = 0;
     unsigned cell = 0;
-    if (uniform_ || !bucket_cell_.empty()) {
-        const double c = std::floor((x - breakpoints_.front()) * inverse_step_);
-        const unsigned last = uniform_ ? last_cell : static_cast<unsigned>(bucket_cell_.size() - 1);
-        // Written so that no NaN or out-of-range value reaches the cast.
-        const unsigned k = c >= static_cast<double>(last) ? last
-                           : c > 0.0                      ? static_cast<unsigned>(c)
-                                                          : 0u;
-        cell = uniform_ ? k : bucket_cell_[k];
-        // A bucket holds at most one breakpoint, and round-off may put x one bucket off: step to
-        // the cell that really holds x.
-        ++count;
-        if (cell < last_cell && x >= breakpoints_[cell + 1]) {
-            ++cell;
-        } else {
-            ++count;
-            if (cell > 0 && x < breakpoints_[cell]) --cell;
-        }
-    } else if (hint && *hint <= last_cell && x >= breakpoints_[*hint] &&
-               x < breakpoints_[*hint + 1]) {
+    if (hint && *hint <= last_cell && x >= breakpoints_[*hint] && x < breakpoints_[*hint + 1]) {
         cell = *hint; // the common case of a time-stepping loop
         count = 2;
     } else {

@@ -47,7 +47,8 @@ class GridAxis {
     static constexpr std::size_t max_index_buckets = std::size_t{1} << 20;
 
   private:
-    unsigned search(double x, unsigned* hint, unsigned* comparisons = nullptr) const;
+    inline unsigned search(double x, unsigned* hint, unsigned* comparisons = nullptr) const;
+    unsigned bisect(double x, unsigned* hint, unsigned* comparisons) const;
     std::vector<double> breakpoints_;
     std::vector<double> inverse_width_; // 1 / (b[i+1] - b[i]) per cell: no division in a lookup
     bool uniform_ = false;
@@ -67,6 +68,30 @@ CellPosition GridAxis::locate(double x, bool extrapolate, unsigned* hint) const 
     double t = x == breakpoints_[i + 1] ? 1.0 : (x - breakpoints_[i]) * inverse_width_[i];
     if (!extrapolate) t = t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t;
     return {i, t, flags};
+}
+
+unsigned GridAxis::search(double x, unsigned* hint, unsigned* comparisons) const {
+    if (!uniform_ && bucket_cell_.empty()) return bisect(x, hint, comparisons);
+    const unsigned last_cell = static_cast<unsigned>(breakpoints_.size() - 2);
+    const double c = (x - breakpoints_.front()) * inverse_step_;
+    const unsigned last = uniform_ ? last_cell : static_cast<unsigned>(bucket_cell_.size() - 1);
+    // Written so that no NaN or out-of-range value reaches the cast, which truncates: the floor
+    // of a positive c, without a call to floor (no rounding instruction in baseline x86-64).
+    const unsigned k = c >= static_cast<double>(last) ? last
+                       : c > 0.0                      ? static_cast<unsigned>(c)
+                                                      : 0u;
+    unsigned cell = uniform_ ? k : bucket_cell_[k];
+    // A bucket holds at most one breakpoint, and round-off may put x one bucket off: step to the
+    // cell that really holds x.
+    unsigned count = 1;
+    if (cell < last_cell && x >= breakpoints_[cell + 1]) {
+        ++cell;
+    } else {
+        ++count;
+        if (cell > 0 && x < breakpoints_[cell]) --cell;
+    }
+    if (comparisons) *comparisons = count;
+    return cell;
 }
 
 } // namespace propload::rt

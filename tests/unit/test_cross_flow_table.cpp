@@ -1,0 +1,242 @@
+// Tables of format version 2: the rotor's symmetry turned into lookups at any inflow direction.
+// At the table's nodes interpolation is exact, so a lookup at a node's (J, theta) with the
+// cross-flow in a random direction of the disk plane must give the direct model at that (alpha,
+// beta): an independent check of the rotation, of the angle and velocity conversions, and of the
+// chain rule of the unsteady derivatives, over the whole sphere of directions covered (alpha of
+// both signs, combined with beta). Also: rt-binary version 2 agrees with HDF5; the breakpoint
+// placement meets its target at fresh points; grid specs that mix versions are refused.
+#include "io/input_error.hpp"
+#include "model/unsteady.hpp"
+#include "propload/runtime.h"
+#include "rt_binary.hpp"
+#include "table/cross_flow_generator.hpp"
+#include "table/grid_spec.hpp"
+#include "table_file.hpp"
+#include "test_support.hpp"
+
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+using namespace propload;
+
+namespace {
+
+const auto work = std::filesystem::temp_directory_path() / "propload_test_cross_flow";
+
+std::string generated(const GridSpec& grid, const std::string& name, int error_points = 0) {
+    std::filesystem::create_directories(work);
+    const auto path = (work / name).string();
+    TableProvenance p;
+    p.program_version = "test";
+    GenerateSettings s;
+    s.progress = false;
+    s.achieved_error_points = error_points;
+    generate_cross_flow_table(test::bundled_case("thesis_listing31"), grid, path, p, s);
+    return path;
+}
+
+const std::string& small_table() {
+    static const std::string path = generated(
+        read_grid_spec(test::source_path("tests/data/cross_flow_small.grid.xml")), "small.h5");
+    return path;
+}
+
+struct Direction {
+    double J, pitch, alpha, beta;
+};
+
+// A node (J_axial, pitch, J_cross) with the cross-flow turned by psi: J, alpha, beta.
+Direction direction_of(double ja, double pitch, double jc, double psi) {
+    const double v = jc * std::cos(psi), w = jc * std::sin(psi), J = std::hypot(ja, jc);
+    return {J, pitch, std::atan2(w, ja), J > 0.0 ? std::asin(v / J) : 0.0};
+}
+
+double largest(const LoadVector<double>& c) {
+    double m = 0.0;
+    for (const double v : c)
+        m = std::max(m, std::abs(v));
+    return m;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(lookup_at_nodes_in_any_direction_is_the_direct_model) {
+    propload_rt_table* t = nullptr;
+    char err[512];
+    BOOST_REQUIRE_MESSAGE(propload_rt_open(small_table().c_str(), &t, err, sizeof err) == 0, err);
+    BOOST_TEST(propload_rt_format_version(t) == 2);
+    const Propeller& prop = test::bundled_case("thesis_listing31");
+    SteadyOptions options;
+    options.integration.tolerance = 1e-4;
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> turn(-M_PI, M_PI);
+    const double ja[3] = {0.4, 0.8, 1.2}, jc[3] = {0.4, 0.8, 1.0}, pitch = 30 * test::deg;
+    int negative_alpha = 0, combined = 0;
+    for (const double a : ja) {
+        for (const double c : jc) {
+            for (int k = 0; k < 3; ++k) {
+                const auto d = direction_of(a, pitch, c, turn(rng));
+                negative_alpha += d.alpha < 0.0;
+                combined += std::abs(d.alpha) > 0.05 && std::abs(d.beta) > 0.05;
+                const auto direct =
+                    prop.steady({d.J, d.pitch, d.alpha, d.beta}, options).coefficients;
+                double by_angles[6], by_velocity[6];
+                BOOST_TEST(propload_rt_steady(t, d.J, d.pitch, d.alpha, d.beta, by_angles) == 0u);
+                // The same point from the velocity through the air in body axes, n D = 50.
+                const double V = 50.0 * d.J, cb = std::cos(d.beta);
+                BOOST_TEST(propload_rt_steady_velocity(t, pitch, V * cb * std::cos(d.alpha),
+                                                       V * std::sin(d.beta),
+                                                       V * cb * std::sin(d.alpha), 25.0, 2.0,
+                                                       by_velocity) == 0u);
+                for (int j = 0; j < 6; ++j) {
+                    BOOST_TEST(std::abs(by_angles[j] - direct[j]) < 2e-4 * largest(direct),
+                               "component " << j << " at J " << d.J << " alpha " << d.alpha
+                                            << " beta " << d.beta << ": " << by_angles[j]
+                                            << " vs " << direct[j]);
+                    BOOST_TEST(std::abs(by_velocity[j] - by_angles[j]) < 1e-12 * largest(direct));
+                }
+            }
+        }
+    }
+    BOOST_TEST(negative_alpha > 3);
+    BOOST_TEST(combined > 3);
+    propload_rt_close(t);
+}
+
+BOOST_AUTO_TEST_CASE(unsteady_derivatives_at_any_alpha_and_beta_are_the_direct_model) {
+    propload_rt_table* t = nullptr;
+    char err[512];
+    BOOST_REQUIRE_MESSAGE(propload_rt_open(small_table().c_str(), &t, err, sizeof err) == 0, err);
+    const Propeller& prop = test::bundled_case("thesis_listing31");
+    SteadyOptions options;
+    options.integration.tolerance = 1e-3;
+    const double psi[4] = {0.7, 2.1, -1.2, -2.8}; // both signs of alpha and of beta
+    const double freq[1] = {1.0};
+    for (const double turn : psi) {
+        const auto d = direction_of(0.8, 20 * test::deg, 0.8, turn);
+        double ar[6], ai[6], br[6], bi[6];
+        BOOST_TEST(propload_rt_unsteady_derivatives(t, d.J, d.pitch, d.alpha, d.beta, 1.0, ar, ai,
+                                                    br, bi) == 0u);
+        for (const auto wrt : {InflowAngle::alpha, InflowAngle::beta}) {
+            const auto direct = unsteady_derivatives(prop, {d.J, d.pitch, d.alpha, d.beta}, wrt,
+                                                     freq, options)
+                                    .derivatives[0];
+            double scale = 0.0;
+            for (const auto& v : direct)
+                scale = std::max(scale, std::abs(v));
+            const double* re = wrt == InflowAngle::alpha ? ar : br;
+            const double* im = wrt == InflowAngle::alpha ? ai : bi;
+            for (int j = 0; j < 6; ++j) {
+                BOOST_TEST(std::abs(std::complex<double>(re[j], im[j]) - direct[j]) <
+                               1e-2 * scale,
+                           "d/d" << (wrt == InflowAngle::alpha ? "alpha" : "beta") << " component "
+                                 << j << " at alpha " << d.alpha << " beta " << d.beta << ": ("
+                                 << re[j] << ", " << im[j] << ") vs " << direct[j]);
+            }
+        }
+    }
+    propload_rt_close(t);
+}
+
+BOOST_AUTO_TEST_CASE(rt_binary_version_2_gives_the_hdf5_answers) {
+    rt::TableSet set;
+    BOOST_REQUIRE_EQUAL(rt::load_table_file(small_table(), set), "");
+    const auto bytes = rt::to_rt_binary(set);
+    propload_rt_table *h = nullptr, *b = nullptr;
+    char err[512];
+    BOOST_REQUIRE(propload_rt_open(small_table().c_str(), &h, err, sizeof err) == 0);
+    BOOST_REQUIRE_MESSAGE(
+        propload_rt_open_memory(bytes.data(), bytes.size(), 0, &b, err, sizeof err) == 0, err);
+    BOOST_TEST(propload_rt_format_version(b) == 2);
+    for (double alpha = -1.2; alpha < 1.2; alpha += 0.3) {
+        double ch[6], cb[6];
+        propload_rt_steady(h, 1.1, 0.4, alpha, 0.2, ch);
+        propload_rt_steady(b, 1.1, 0.4, alpha, 0.2, cb);
+        for (int j = 0; j < 6; ++j)
+            BOOST_TEST(ch[j] == cb[j]);
+    }
+    propload_rt_close(h);
+    propload_rt_close(b);
+}
+
+BOOST_AUTO_TEST_CASE(outside_the_directions_covered_is_flagged) {
+    propload_rt_table* t = nullptr;
+    char err[512];
+    BOOST_REQUIRE(propload_rt_open(small_table().c_str(), &t, err, sizeof err) == 0);
+    double c[6];
+    // theta > 90 deg: reverse axial flow, below J_axial = 0.
+    BOOST_TEST((propload_rt_steady(t, 1.0, 0.4, 2.0, 0.0, c) & PROPLOAD_RT_BELOW(0)) != 0u);
+    // J_cross 1.5 beyond the axis's 1.2.
+    BOOST_TEST((propload_rt_steady(t, 1.5, 0.4, 1.5707963, 0.0, c) & PROPLOAD_RT_ABOVE(2)) != 0u);
+    BOOST_TEST(propload_rt_steady_velocity(t, 0.4, 1.0, 0.0, 0.0, 0.0, 2.0, c) ==
+               (PROPLOAD_RT_NAN(0) | PROPLOAD_RT_NAN(2)));
+    BOOST_TEST(std::isnan(c[0]));
+    char text[200];
+    propload_rt_table_flag_text(t, PROPLOAD_RT_ABOVE(2), 0, text, sizeof text);
+    BOOST_TEST(std::string(text) == "J_cross above the table's range");
+    propload_rt_close(t);
+}
+
+BOOST_AUTO_TEST_CASE(placed_breakpoints_meet_their_target_at_fresh_points) {
+    auto grid = read_grid_spec(test::source_path("tests/data/cross_flow_small.grid.xml"));
+    grid.unsteady = false;
+    grid.pitch_rad = {20 * test::deg, 25 * test::deg, 30 * test::deg};
+    grid.target_error = 0.01;
+    const auto path = generated(grid, "placed.h5", 300);
+    rt::TableSet set;
+    BOOST_REQUIRE_EQUAL(rt::load_table_file(path, set), "");
+    const auto& axes = set.get(rt::TableKind::steady)->axes;
+    BOOST_TEST(axes[0].size() > 5u); // refined beyond the 5 given
+    BOOST_TEST(!axes[0].uniform());
+    BOOST_TEST(axes[0].index_mapped());
+    // The achieved error is measured at fresh random points: read it back with the inspector's
+    // attributes through propload inspect is tested in the CLI; here, against the model directly.
+    const Propeller& prop = test::bundled_case("thesis_listing31");
+    SteadyOptions options;
+    options.integration.tolerance = 1e-4;
+    propload_rt_table* t = nullptr;
+    char err[512];
+    BOOST_REQUIRE(propload_rt_open(path.c_str(), &t, err, sizeof err) == 0);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    double worst = 0.0, range = 0.0;
+    for (int k = 0; k < 40; ++k) {
+        const double ja = 1.6 * u(rng), jc = 1.2 * u(rng), pitch = (20 + 10 * u(rng)) * test::deg;
+        const auto op = reference_operating_point(ja, pitch, jc);
+        const auto direct = prop.steady(op, options).coefficients;
+        double c[6];
+        propload_rt_steady(t, op.advance_ratio, pitch, op.alpha_rad, 0.0, c);
+        worst = std::max(worst, std::abs(c[0] - direct[0]));
+        range = std::max(range, std::abs(direct[0]));
+    }
+    // CFx within the target of its scale (its range over the box is about its magnitude).
+    BOOST_TEST(worst < 0.01 * 2.0 * range);
+    propload_rt_close(t);
+}
+
+BOOST_AUTO_TEST_CASE(grid_specs_of_two_versions_do_not_mix) {
+    const auto dir = work / "grids";
+    std::filesystem::create_directories(dir);
+    const auto write = [&](const std::string& name, const std::string& axes) {
+        const auto p = (dir / name).string();
+        std::ofstream(p) << "<TableGrid>" << axes << "<Axis name=\"pitch_deg\"><Values>20</Values>"
+                         << "</Axis></TableGrid>\n";
+        return p;
+    };
+    const auto mixed = write("mixed.xml", "<Axis name=\"J\"><Values>1</Values></Axis><Axis "
+                                          "name=\"J_axial\"><Values>1</Values></Axis><Axis "
+                                          "name=\"J_cross\"><Values>0</Values></Axis>");
+    BOOST_CHECK_EXCEPTION(read_grid_spec(mixed), InputError, [](const InputError& e) {
+        return std::string(e.what()).find("do not go with J") != std::string::npos;
+    });
+    const auto negative = write("negative.xml", "<Axis name=\"J_axial\"><Values>-1 1</Values>"
+                                                "</Axis><Axis name=\"J_cross\"><Values>0</Values>"
+                                                "</Axis>");
+    BOOST_CHECK_EXCEPTION(read_grid_spec(negative), InputError, [](const InputError& e) {
+        return std::string(e.what()).find("must not be negative") != std::string::npos;
+    });
+}
