@@ -9,6 +9,6 @@
   <Axis name="pitch_deg"><Range start="15" stop="45" step="7.5"/></Axis>
   <Axis name="J_cross"><Range start="0" stop="3.2" step="0.4"/></Axis>
   <Axis name="freq"><Range start="0" stop="3" step="0.5"/></Axis>
-  <Options tolerance="1e-4" phaseLag="false" tables="steady unsteady" unsteadyTolerance="1e-3" targetError="0.004"
+  <Options tolerance="1e-4" phaseLag="false" tables="steady unsteady" unsteadyTolerance="1e-3" targetError="0.0025"
            maxPoints="60000"/>
 </TableGrid>
