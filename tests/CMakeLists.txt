@@ -51,6 +51,12 @@ propload_cli(unknown_option 2 "unrecognised option '--bogus'" eval --case ${navy
 propload_cli(missing_case 2 "nothere.xml: cannot open case file" eval --case ${bad}/nothere.xml --J 0.5 --pitch-deg 20)
 propload_cli(extend_non_monotonic 2 "non_monotonic.polar:4: alpha_deg: first column must increase strictly" polar extend ${bad}/non_monotonic.polar ${CMAKE_CURRENT_BINARY_DIR}/never.polar)
 
+propload_cli(export_jsbsim_format_2 2 "table format version 2; the JSBSim export reads tables of format version 1" export --format jsbsim ${CMAKE_CURRENT_BINARY_DIR}/cross_flow_export.h5 ${CMAKE_CURRENT_BINARY_DIR}/never_jsbsim)
+add_test(NAME cross_flow_export_table COMMAND $<TARGET_FILE:propload> generate --case ${PROJECT_SOURCE_DIR}/cases/thesis_listing31/case.xml
+         --grid ${PROJECT_SOURCE_DIR}/tests/data/cross_flow_small.grid.xml -o ${CMAKE_CURRENT_BINARY_DIR}/cross_flow_export.h5 --quiet --error-points 0)
+set_tests_properties(cross_flow_export_table PROPERTIES FIXTURES_SETUP cross_flow_export)
+set_tests_properties(cli_export_jsbsim_format_2 PROPERTIES FIXTURES_REQUIRED cross_flow_export)
+
 # Every bundled case file is valid against the schema.
 file(GLOB case_files ${PROJECT_SOURCE_DIR}/cases/*/case.xml)
 add_test(NAME schema_cases COMMAND xmllint --noout --schema ${PROJECT_SOURCE_DIR}/schemas/propeller.xsd ${case_files})

@@ -51,6 +51,10 @@ ExportSource read_source(const std::string& path) {
         throw InputError(problem);
     s.steady = s.set.get(rt::TableKind::steady);
     if (!s.steady) throw InputError(path + ": holds no steady table");
+    if (s.set.frame != rt::TableFrame::angles)
+        throw InputError(path + ": table format version 2; the JSBSim export reads tables of "
+                                "format version 1 (a grid with axes J, pitch_deg, alpha_deg, "
+                                "beta_deg, e.g. tables/thesis_listing31_v1.grid.xml)");
     s.J = s.steady->axes[0].breakpoints();
     s.pitch_rad = s.steady->axes[1].breakpoints();
     s.alpha_rad = s.steady->axes[2].breakpoints();
