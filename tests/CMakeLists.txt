@@ -51,7 +51,7 @@ propload_cli(unknown_option 2 "unrecognised option '--bogus'" eval --case ${navy
 propload_cli(missing_case 2 "nothere.xml: cannot open case file" eval --case ${bad}/nothere.xml --J 0.5 --pitch-deg 20)
 propload_cli(extend_non_monotonic 2 "non_monotonic.polar:4: alpha_deg: first column must increase strictly" polar extend ${bad}/non_monotonic.polar ${CMAKE_CURRENT_BINARY_DIR}/never.polar)
 
-propload_cli(export_jsbsim_format_2 2 "table format version 2; the JSBSim export reads tables of format version 1" export --format jsbsim ${CMAKE_CURRENT_BINARY_DIR}/cross_flow_export.h5 ${CMAKE_CURRENT_BINARY_DIR}/never_jsbsim)
+propload_cli(export_jsbsim_format_2 0 "wrote .*_inclined_flow.xml" export --format jsbsim ${CMAKE_CURRENT_BINARY_DIR}/cross_flow_export.h5 ${CMAKE_CURRENT_BINARY_DIR}/jsbsim_format_2)
 add_test(NAME cross_flow_export_table COMMAND $<TARGET_FILE:propload> generate --case ${PROJECT_SOURCE_DIR}/cases/thesis_listing31/case.xml
          --grid ${PROJECT_SOURCE_DIR}/tests/data/cross_flow_small.grid.xml -o ${CMAKE_CURRENT_BINARY_DIR}/cross_flow_export.h5 --quiet --error-points 0)
 set_tests_properties(cross_flow_export_table PROPERTIES FIXTURES_SETUP cross_flow_export)
@@ -166,11 +166,11 @@ propload_cli(extend_nan 2 "nan.polar:3: polar .alpha_deg cL cD.: 'nan' is not a 
 execute_process(COMMAND /usr/bin/python3 -c "import pytest, numpy, h5py" RESULT_VARIABLE no_pytest
                 OUTPUT_QUIET ERROR_QUIET)
 if(PROPLOAD_PYTHON_MODULE AND no_pytest EQUAL 0)
-  foreach(t table model)
+  foreach(t table table_v2 model)
     add_test(NAME python_${t} COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
                                       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${t}.py)
-    set_tests_properties(python_${t} PROPERTIES FIXTURES_REQUIRED runtime_table ENVIRONMENT
-      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;PROPLOAD_EXECUTABLE=$<TARGET_FILE:propload>;PROPLOAD_TABLE=${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5;PROPLOAD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    set_tests_properties(python_${t} PROPERTIES FIXTURES_REQUIRED "runtime_table;cross_flow_export" ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;PROPLOAD_EXECUTABLE=$<TARGET_FILE:propload>;PROPLOAD_TABLE=${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5;PROPLOAD_TABLE_V2=${CMAKE_CURRENT_BINARY_DIR}/cross_flow_export.h5;PROPLOAD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endforeach()
 else()
   message(STATUS "Python module tests: skipped (the module is not built, or python3-pytest is missing)")

@@ -39,7 +39,8 @@ std::string comment_text(std::string text) {
 struct ExportSource {
     rt::TableSet set;
     const rt::LookupTable* steady = nullptr;
-    std::vector<double> J, pitch_rad, alpha_rad;
+    std::vector<double> J, pitch_rad, alpha_rad; // alpha: the inclinations exported
+    bool cross_flow = false;                     // format 2 (wind_frame.hpp)
     double blade_angle_at_zero_pitch_rad = 0.0;
     double diameter_m = 0.0;
     int blade_count = 0;
@@ -51,16 +52,25 @@ ExportSource read_source(const std::string& path) {
         throw InputError(problem);
     s.steady = s.set.get(rt::TableKind::steady);
     if (!s.steady) throw InputError(path + ": holds no steady table");
-    if (s.set.frame != rt::TableFrame::angles)
-        throw InputError(path + ": table format version 2; the JSBSim export reads tables of "
-                                "format version 1 (a grid with axes J, pitch_deg, alpha_deg, "
-                                "beta_deg, e.g. tables/thesis_listing31_v1.grid.xml)");
     s.J = s.steady->axes[0].breakpoints();
     s.pitch_rad = s.steady->axes[1].breakpoints();
-    s.alpha_rad = s.steady->axes[2].breakpoints();
+    s.cross_flow = s.set.frame == rt::TableFrame::cross_flow;
+    if (s.cross_flow) {
+        // Format 2: J_axial is J at alpha = 0; the inclinations every 2.5 deg up to the
+        // largest J_cross / J_axial the table covers at the largest J (90 deg at most).
+        const auto& cross = s.steady->axes[2].breakpoints();
+        const double widest = std::atan2(cross.back(), s.J.back());
+        for (int k = 0; k * 2.5 * deg <= widest + 1e-12; ++k)
+            s.alpha_rad.push_back(k * 2.5 * deg);
+        if (s.alpha_rad.size() < 2)
+            throw InputError(path + ": the J_cross axis must reach beyond 0 (the inclined-flow "
+                                    "tables)");
+    } else {
+        s.alpha_rad = s.steady->axes[2].breakpoints();
+    }
     const auto& beta = s.steady->axes[3].breakpoints();
-    if (s.alpha_rad.front() > 0.0 || s.alpha_rad.back() <= 0.0 || beta.front() > 0.0 ||
-        beta.back() < 0.0) {
+    if (!s.cross_flow && (s.alpha_rad.front() > 0.0 || s.alpha_rad.back() <= 0.0 ||
+                          beta.front() > 0.0 || beta.back() < 0.0)) {
         throw InputError(path + ": the alpha axis must include 0 and a positive value, and the "
                                 "beta axis 0 (the axial slice and the inclined-flow tables)");
     }
@@ -74,10 +84,12 @@ ExportSource read_source(const std::string& path) {
     return s;
 }
 
+// At beta = 0 and alpha >= 0, format 2's reference frame itself: no rotation.
 LoadVector<double> steady_at(const ExportSource& s, double J, double pitch, double alpha) {
-    const double x[4] = {J, pitch, alpha, 0.0};
+    const double angles[4] = {J, pitch, alpha, 0.0};
+    const double cross_flow[3] = {J * std::cos(alpha), pitch, J * std::sin(alpha)};
     LoadVector<double> c{};
-    s.steady->evaluate(x, c.data(), false, nullptr);
+    s.steady->evaluate(s.cross_flow ? cross_flow : angles, c.data(), false, nullptr);
     return c;
 }
 

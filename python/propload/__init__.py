@@ -21,13 +21,17 @@ COMPONENTS = ("CFx", "CFy", "CFz", "CMx", "CMy", "CMz")
 
 Axis = namedtuple("Axis", "values units")
 
-# The tables of a file (the C API's table numbers) and their axes, with the units of table
-# format version 1 (schemas/table-v1.md).
+# The tables of a file (the C API's table numbers) and their axes, with their units, per table
+# format version (schemas/table-v1.md, schemas/table-v2.md).
 _TABLES = {"steady": 0, "d_alpha": 1, "d_beta": 2}
-_AXIS_NAMES = {"steady": ("J", "pitch", "alpha", "beta"),
-               "d_alpha": ("J", "pitch", "alpha", "freq"),
-               "d_beta": ("J", "pitch", "alpha", "freq")}
-_UNITS = {"J": "1", "pitch": "rad", "alpha": "rad", "beta": "rad", "freq": "1"}  # freq = f/n
+_AXIS_NAMES = {1: {"steady": ("J", "pitch", "alpha", "beta"),
+                   "d_alpha": ("J", "pitch", "alpha", "freq"),
+                   "d_beta": ("J", "pitch", "alpha", "freq")},
+               2: {"steady": ("J_axial", "pitch", "J_cross"),
+                   "d_alpha": ("J_axial", "pitch", "J_cross", "freq"),
+                   "d_beta": ("J_axial", "pitch", "J_cross", "freq")}}
+_UNITS = {"J": "1", "pitch": "rad", "alpha": "rad", "beta": "rad", "freq": "1",  # freq = f/n
+          "J_axial": "1", "J_cross": "1"}
 _WRT = {"alpha": 1, "beta": 2}
 _NAN_BITS = sum(1 << (3 * axis + 2) for axis in range(4))
 
@@ -51,12 +55,12 @@ def _flat(arrays):
     return [np.ascontiguousarray(a).ravel() for a in arrays]
 
 
-def _raise_on_nan(where, flags, table):
+def _raise_on_nan(where, flags, table, runtime_table):
     bad = np.flatnonzero(flags & _NAN_BITS)
     if bad.size:
         index = np.unravel_index(bad[0], flags.shape)
         raise InputError(f"{where}: input {tuple(int(i) for i in index)}: "
-                         f"{flag_text(int(flags.flat[bad[0]]), table)} "
+                         f"{runtime_table.flag_text(int(flags.flat[bad[0]]), table)} "
                          f"({bad.size} point(s) with NaN input)")
 
 
@@ -77,7 +81,7 @@ class Table:
         args = _broadcast("Table.steady", J=J, pitch=pitch, alpha=alpha, beta=beta)
         coeff, flags = self._table.steady(*_flat(args))
         flags = flags.reshape(args[0].shape)
-        _raise_on_nan("Table.steady", flags, _TABLES["steady"])
+        _raise_on_nan("Table.steady", flags, _TABLES["steady"], self._table)
         return coeff.reshape(args[0].shape + (6,)), flags
 
     def unsteady(self, wrt, J, pitch, alpha, freq):
@@ -90,17 +94,48 @@ class Table:
         flags = flags.reshape(args[0].shape)
         if np.any(flags & NO_TABLE):
             raise InputError(f"Table.unsteady: {self.path} holds no d_{wrt} table")
-        _raise_on_nan("Table.unsteady", flags, _WRT[wrt])
+        _raise_on_nan("Table.unsteady", flags, _WRT[wrt], self._table)
         return coeff.reshape(args[0].shape + (6,)), flags
+
+    def steady_velocity(self, pitch, u, v, w, n, diameter):
+        """Steady coefficients from the velocity through the air (u, v, w in m/s, axes x forward
+        along the shaft, y right, z down), n (rev/s) and the diameter (m, a number), without
+        trigonometry on a format 2 table: (coeff with shape broadcast + (6,), flags). The
+        coefficients are in the thesis's propeller axes, as those of steady()."""
+        args = _broadcast("Table.steady_velocity", pitch=pitch, u=u, v=v, w=w, n=n)
+        coeff, flags = self._table.steady_velocity(*_flat(args), float(diameter))
+        flags = flags.reshape(args[0].shape)
+        _raise_on_nan("Table.steady_velocity", flags, _TABLES["steady"], self._table)
+        return coeff.reshape(args[0].shape + (6,)), flags
+
+    def derivatives(self, J, pitch, alpha, beta, freq):
+        """Both unsteady derivatives per radian at any alpha and beta (format 2; a format 1
+        table holds them at beta = 0 only): (d_alpha, d_beta complex128 with shape broadcast +
+        (6,), flags uint32)."""
+        args = _broadcast("Table.derivatives", J=J, pitch=pitch, alpha=alpha, beta=beta,
+                          freq=freq)
+        d_alpha, d_beta, flags = self._table.derivatives(*_flat(args))
+        flags = flags.reshape(args[0].shape)
+        if np.any(flags & NO_TABLE):
+            raise InputError(f"Table.derivatives: {self.path} holds no derivatives at these "
+                             "points (no unsteady tables, or a format 1 table and beta != 0)")
+        _raise_on_nan("Table.derivatives", flags, _WRT["alpha"], self._table)
+        shape = args[0].shape + (6,)
+        return d_alpha.reshape(shape), d_beta.reshape(shape), flags
+
+    @property
+    def format_version(self):
+        """The table's format version: 2 (every inflow direction) or 1 (alpha, beta grid)."""
+        return self._table.format_version()
 
     @property
     def axes(self):
         """{table: {axis name: Axis(values, units)}} for the tables the file holds ("steady",
-        "d_alpha", "d_beta")."""
+        "d_alpha", "d_beta"), named as in the file's format version."""
         found = {}
         for table, number in _TABLES.items():
             axes = {name: Axis(self._table.axis(number, i), _UNITS[name])
-                    for i, name in enumerate(_AXIS_NAMES[table])}
+                    for i, name in enumerate(_AXIS_NAMES[self.format_version][table])}
             if all(a.values.size for a in axes.values()):
                 found[table] = axes
         return found

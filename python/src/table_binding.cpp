@@ -75,6 +75,58 @@ class Table {
         return py::make_tuple(coeff, flags);
     }
 
+    // Version 2's velocity entry: (pitch, u, v, w, n) arrays, one diameter.
+    py::tuple steady_velocity(const Points& pitch, const Points& u, const Points& v,
+                              const Points& w, const Points& n, double diameter) const {
+        const std::size_t count = common_size("steady_velocity", pitch, u, v, w);
+        if (n.ndim() != 1 || static_cast<std::size_t>(n.size()) != count)
+            throw InputError("steady_velocity: the arguments must be 1-D of one length");
+        py::array_t<double> coeff({count, std::size_t{6}});
+        py::array_t<std::uint32_t> flags(count);
+        {
+            py::gil_scoped_release unlocked;
+            propload_rt_steady_velocity_batch(table_, count, pitch.data(), u.data(), v.data(),
+                                              w.data(), n.data(), diameter, coeff.mutable_data(),
+                                              reinterpret_cast<unsigned*>(flags.mutable_data()));
+        }
+        return py::make_tuple(coeff, flags);
+    }
+
+    // Both derivatives at any (alpha, beta): (d_alpha, d_beta, flags).
+    py::tuple derivatives(const Points& J, const Points& pitch, const Points& alpha,
+                          const Points& beta, const Points& freq) const {
+        const std::size_t n = common_size("derivatives", J, pitch, alpha, beta);
+        if (freq.ndim() != 1 || static_cast<std::size_t>(freq.size()) != n)
+            throw InputError("derivatives: the arguments must be 1-D of one length");
+        py::array_t<std::complex<double>> d_alpha({n, std::size_t{6}}), d_beta({n, std::size_t{6}});
+        py::array_t<std::uint32_t> flags(n);
+        {
+            py::gil_scoped_release unlocked;
+            auto* a = d_alpha.mutable_data();
+            auto* b = d_beta.mutable_data();
+            auto* flag = flags.mutable_data();
+            double ar[6], ai[6], br[6], bi[6];
+            for (std::size_t i = 0; i < n; ++i) {
+                flag[i] = propload_rt_unsteady_derivatives(table_, J.data()[i], pitch.data()[i],
+                                                           alpha.data()[i], beta.data()[i],
+                                                           freq.data()[i], ar, ai, br, bi);
+                for (std::size_t c = 0; c < 6; ++c) {
+                    a[6 * i + c] = {ar[c], ai[c]};
+                    b[6 * i + c] = {br[c], bi[c]};
+                }
+            }
+        }
+        return py::make_tuple(d_alpha, d_beta, flags);
+    }
+
+    int format_version() const { return propload_rt_format_version(table_); }
+
+    std::string flag_text(std::uint32_t flags, int table) const {
+        std::string text(propload_rt_table_flag_text(table_, flags, table, nullptr, 0), '\0');
+        propload_rt_table_flag_text(table_, flags, table, text.data(), text.size() + 1);
+        return text;
+    }
+
     py::array_t<double> axis(int table, int axis) const {
         const std::size_t n = propload_rt_axis(table_, table, axis, nullptr, 0);
         py::array_t<double> values(n);
@@ -99,6 +151,10 @@ void bind_table(py::module_& m) {
         .def(py::init<const std::string&, bool>(), py::arg("path"), py::arg("extrapolate"))
         .def("steady", &Table::steady)
         .def("unsteady", &Table::unsteady)
+        .def("steady_velocity", &Table::steady_velocity)
+        .def("derivatives", &Table::derivatives)
+        .def("format_version", &Table::format_version)
+        .def("flag_text", &Table::flag_text)
         .def("axis", &Table::axis, py::arg("table"), py::arg("axis"));
     m.def("flag_text", &flag_text, py::arg("flags"), py::arg("table") = 0,
           "The flag bits of a lookup in words (the runtime's propload_rt_flag_text); table 0 "

@@ -1,5 +1,6 @@
 """Fixtures of the Python module's tests, from the environment ctest sets (tests/CMakeLists.txt):
 PROPLOAD_EXECUTABLE (the propload program), PROPLOAD_TABLE (the small test table, HDF5),
+PROPLOAD_TABLE_V2 (a small table of format version 2),
 PROPLOAD_SOURCE_DIR (the clone)."""
 import json
 import os
@@ -18,6 +19,11 @@ def _env(name):
 @pytest.fixture(scope="session")
 def table_path():
     return _env("PROPLOAD_TABLE")
+
+
+@pytest.fixture(scope="session")
+def table_v2_path():
+    return _env("PROPLOAD_TABLE_V2")
 
 
 @pytest.fixture(scope="session")
