@@ -3,6 +3,7 @@
 #include "flag_text.hpp"
 #include "rt_binary.hpp"
 #include "table_file.hpp"
+#include "interpolation_kernel.hpp"
 #include "wind_frame.hpp"
 
 #include <cmath>
@@ -45,11 +46,12 @@ bool cross_flow(const propload_rt_table* t) {
 
 // A version 2 steady lookup: the reference frame's loads at (J_axial, pitch, J_cross), turned to
 // the wind's direction.
-unsigned cross_flow_steady(const propload_rt_table* t, const LookupTable& table, unsigned* hints,
+inline unsigned cross_flow_steady(const propload_rt_table* t, const LookupTable& table,
+                                  unsigned* hints,
                            double pitch, const propload::rt::WindDirection& wind, double coeff[6]) {
     const double x[3] = {wind.j_axial, pitch, wind.j_cross};
     double reference[6];
-    const unsigned flags = table.evaluate(x, reference, t->extrapolate, hints);
+    const unsigned flags = propload::rt::interpolate<3, 6>(table, x, reference, t->extrapolate, hints);
     propload::rt::rotate_from_reference(reference, wind, coeff);
     return flags;
 }
@@ -97,35 +99,45 @@ void copy_split(const double* interleaved, double* re, double* im) {
     }
 }
 
-// Both derivatives at (J, pitch, alpha, beta, freq) into interleaved re/im arrays.
+// The derivatives at (J, pitch, alpha, beta, freq) into interleaved re/im arrays: d_alpha and
+// d_beta, either of which may be null (not wanted). A reference table whose weight is zero in
+// every wanted output is not looked up (at beta = 0, d/dalpha needs only the reference d/dalpha).
 unsigned unsteady_lookup(const propload_rt_table* t, double J, double pitch, double alpha,
-                         double beta, double freq, double d_alpha[12], double d_beta[12]) {
+                         double beta, double freq, double* d_alpha, double* d_beta) {
     const LookupTable* tables[2] = {t ? t->set.get(TableKind::d_alpha) : nullptr,
                                     t ? t->set.get(TableKind::d_beta) : nullptr};
     if (!tables[0] || !tables[1] || (!cross_flow(t) && beta != 0.0)) {
-        fill_nan(d_alpha, 12);
-        fill_nan(d_beta, 12);
+        if (d_alpha) fill_nan(d_alpha, 12);
+        if (d_beta) fill_nan(d_beta, 12);
         return PROPLOAD_RT_NO_TABLE;
     }
     if (!cross_flow(t)) {
         const double x[4] = {J, pitch, alpha, freq};
-        return tables[0]->evaluate(x, d_alpha, t->extrapolate, nullptr) |
-               tables[1]->evaluate(x, d_beta, t->extrapolate, nullptr);
+        unsigned flags = 0;
+        if (d_alpha) flags |= tables[0]->evaluate(x, d_alpha, t->extrapolate, nullptr);
+        if (d_beta) flags |= tables[1]->evaluate(x, d_beta, t->extrapolate, nullptr);
+        return flags;
     }
     const auto chain = propload::rt::angle_chain(J, alpha, beta);
     const double x[4] = {chain.wind.j_axial, pitch, chain.wind.j_cross, freq};
-    double reference[2][12];
+    // weight[output][reference table]
+    const double weight[2][2] = {{chain.alpha_theta, chain.alpha_psi},
+                                 {chain.beta_theta, chain.beta_psi}};
+    double* outputs[2] = {d_alpha, d_beta};
+    double rotated[2][12] = {};
     unsigned flags = 0;
-    for (int k = 0; k < 2; ++k)
-        flags |= tables[k]->evaluate(x, reference[k], t->extrapolate, nullptr);
-    double theta[12], psi[12];
-    for (std::size_t part = 0; part < 2; ++part) { // re, then im
-        propload::rt::rotate_from_reference(reference[0] + part, chain.wind, theta + part, 2);
-        propload::rt::rotate_from_reference(reference[1] + part, chain.wind, psi + part, 2);
+    for (int k = 0; k < 2; ++k) {
+        if (!(d_alpha && weight[0][k] != 0.0) && !(d_beta && weight[1][k] != 0.0)) continue;
+        double reference[12];
+        flags |= propload::rt::interpolate<4, 12>(*tables[k], x, reference, t->extrapolate,
+                                                  nullptr);
+        for (std::size_t part = 0; part < 2; ++part) // re, then im
+            propload::rt::rotate_from_reference(reference + part, chain.wind, rotated[k] + part, 2);
     }
-    for (int c = 0; c < 12; ++c) {
-        d_alpha[c] = chain.alpha_theta * theta[c] + chain.alpha_psi * psi[c];
-        d_beta[c] = chain.beta_theta * theta[c] + chain.beta_psi * psi[c];
+    for (int o = 0; o < 2; ++o) {
+        if (!outputs[o]) continue;
+        for (int c = 0; c < 12; ++c)
+            outputs[o][c] = weight[o][0] * rotated[0][c] + weight[o][1] * rotated[1][c];
     }
     return flags;
 }
@@ -229,9 +241,18 @@ unsigned propload_rt_steady_velocity_batch(const propload_rt_table* t, size_t n,
     if (!pitch || !u || !v || !w || !rev_per_s || !coeff) return PROPLOAD_RT_NO_TABLE;
     unsigned all = 0;
     unsigned hints[4] = {0, 0, 0, 0};
+    const LookupTable* table = t ? t->set.get(TableKind::steady) : nullptr;
+    const bool fast = table && cross_flow(t) && std::isfinite(diameter) && diameter != 0.0;
     for (size_t i = 0; i < n; ++i) {
-        const unsigned f = velocity_lookup(t, hints, pitch[i], u[i], v[i], w[i], rev_per_s[i],
-                                           diameter, coeff + 6 * i);
+        const double nd = rev_per_s[i] * diameter;
+        // The common case in one loop: the table checked once, the kernel inline.
+        const unsigned f =
+            fast && nd != 0.0 && std::isfinite(nd)
+                ? cross_flow_steady(t, *table, hints, pitch[i],
+                                    propload::rt::wind_of_velocity(u[i], v[i], w[i], 1.0 / nd),
+                                    coeff + 6 * i)
+                : velocity_lookup(t, hints, pitch[i], u[i], v[i], w[i], rev_per_s[i], diameter,
+                                  coeff + 6 * i);
         if (flags) flags[i] = f;
         all |= f;
     }
@@ -245,9 +266,12 @@ unsigned propload_rt_unsteady(const propload_rt_table* t, int wrt, double J, dou
         if (im) fill_nan(im, 6);
         return PROPLOAD_RT_NO_TABLE;
     }
-    double both[2][12];
-    const unsigned flags = unsteady_lookup(t, J, pitch, alpha, 0.0, freq, both[0], both[1]);
-    copy_split(both[wrt == PROPLOAD_RT_WRT_ALPHA ? 0 : 1], re, im);
+    double derivative[12];
+    const bool of_alpha = wrt == PROPLOAD_RT_WRT_ALPHA;
+    const unsigned flags = unsteady_lookup(t, J, pitch, alpha, 0.0, freq,
+                                           of_alpha ? derivative : nullptr,
+                                           of_alpha ? nullptr : derivative);
+    copy_split(derivative, re, im);
     return flags;
 }
 

@@ -231,6 +231,7 @@ std::string load_hdf5_table(const std::string& path, TableSet& set, bool digest_
         }
     }
     if (auto problem = validate(result); !problem.empty()) return problem;
+    prepare(result);
     set = std::move(result);
     return "";
 }

@@ -21,7 +21,12 @@ struct LookupTable {
     std::size_t components = 0;       // 6 (steady) or 12 (unsteady: re, im of each of 6)
     std::vector<double> values;       // [n0][n1][n2]([n3])[components]
     std::vector<std::uint8_t> status; // [n0][n1][n2]([n3])
+    // 1 where every corner of the cell whose lowest corner is the point converged; filled by
+    // prepare() once values and status are final (the loaders call it). Empty: each lookup
+    // checks the status of its corners instead.
+    std::vector<std::uint8_t> clean_cells;
 
+    void prepare();
     std::size_t point_count() const;
     // x holds `dimensions` coordinates; out receives `components` values. Returns flag bits (3
     // per axis, then flagged-point). hints: one per axis, or null.

@@ -161,6 +161,7 @@ std::string from_rt_binary(const unsigned char* data, std::size_t size, TableSet
     }
     if (r.position() + sizeof(std::uint64_t) != size) return "trailing bytes";
     if (auto problem = validate(result); !problem.empty()) return problem;
+    prepare(result);
     set = std::move(result);
     return "";
 }

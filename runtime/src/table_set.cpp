@@ -45,4 +45,10 @@ std::string validate(const TableSet& set) {
     return any ? "" : "no table in the file";
 }
 
+void prepare(TableSet& set) {
+    for (auto& t : set.tables) {
+        if (t) t->prepare();
+    }
+}
+
 } // namespace propload::rt

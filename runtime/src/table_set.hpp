@@ -28,5 +28,7 @@ struct TableSet {
 // Checks the invariants every loader must establish (axis sizes, value and status counts);
 // returns an empty string or what is wrong.
 std::string validate(const TableSet& set);
+// Readies every table for fast lookups (LookupTable::prepare); after validate.
+void prepare(TableSet& set);
 
 } // namespace propload::rt

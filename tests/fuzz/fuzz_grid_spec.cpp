@@ -11,9 +11,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const propload::fuzz::InputFile file(data, size, ".grid.xml");
     try {
         const auto grid = propload::read_grid_spec(file.path());
+        // Format 1: rows (J, pitch, alpha) of beta or freq; format 2: nodes (J_axial, pitch,
+        // J_cross), of freq for the unsteady tables.
+        const bool cross_flow = grid.format_version == 2;
         const std::size_t rows =
-            grid.advance_ratio.size() * grid.pitch_rad.size() * grid.alpha_rad.size();
-        const std::size_t steady = grid.steady ? rows * grid.beta_rad.size() : 0,
+            cross_flow ? grid.j_axial.size() * grid.pitch_rad.size() * grid.j_cross.size()
+                       : grid.advance_ratio.size() * grid.pitch_rad.size() * grid.alpha_rad.size();
+        const std::size_t steady = grid.steady ? rows * (cross_flow ? 1 : grid.beta_rad.size()) : 0,
                           unsteady = grid.unsteady ? rows * grid.freq.size() : 0;
         if (rows == 0 || steady > propload::rt::max_table_points ||
             unsteady > propload::rt::max_table_points || (grid.steady && steady == 0) ||

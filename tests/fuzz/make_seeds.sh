@@ -15,5 +15,9 @@ done
 "$propload" generate --case "$src/cases/thesis_listing31/case.xml" \
   --grid "$src/tables/thesis_listing31_small.grid.xml" -o "$out/hdf5_table/small.h5" --quiet
 "$propload" export "$out/hdf5_table/small.h5" "$out/rt_binary/small.bin" 2>/dev/null
+"$propload" generate --case "$src/cases/thesis_listing31/case.xml" \
+  --grid "$src/tests/data/cross_flow_small.grid.xml" -o "$out/hdf5_table/cross_flow.h5" --quiet \
+  --error-points 0
+"$propload" export "$out/hdf5_table/cross_flow.h5" "$out/rt_binary/cross_flow.bin" 2>/dev/null
 head -c 256 /dev/urandom >"$out/lookup/random"
 printf '\0\0\0\0\0\0\xf8\x7f%.0s' 1 2 3 4 >"$out/lookup/nan"

@@ -1,0 +1,79 @@
+#pragma once
+// Multilinear interpolation in a LookupTable for fixed dimension and component counts: one cell
+// search per axis, then (1 - u) a + u b along each axis in turn, unrolled at compile time: exact
+// at the nodes (a at u = 0, b at u = 1: a node's value comes back bit for bit).
+// Inline, so that the C API's lookups compile into one function with the kernel and a batch
+// loop keeps the table's constants in registers. No allocation, no exceptions.
+#include "../include/propload/runtime.h"
+#include "lookup_table.hpp"
+
+#include <limits>
+
+namespace propload::rt {
+
+// Whether a corner of non-zero weight was flagged (or not computed): the slow path, taken only
+// where the cell is not known to be clean (LookupTable::prepare).
+template <std::size_t D>
+inline bool corner_flagged(const LookupTable& t, std::size_t base, const std::size_t* step,
+                           const double* upper) {
+    for (unsigned corner = 0; corner < (1u << D); ++corner) {
+        double w = 1.0;
+        std::size_t point = base;
+        for (std::size_t a = 0; a < D; ++a) {
+            const bool up = ((corner >> a) & 1u) != 0;
+            w *= up ? upper[a] : 1.0 - upper[a];
+            point += up ? step[a] : 0;
+        }
+        if (w != 0.0 && t.status[point] != converged) return true;
+    }
+    return false;
+}
+
+// The values at the cell's corners on axes A.. D-1 (those before A fixed by v), blended.
+template <std::size_t A, std::size_t D, std::size_t C>
+inline void blend_from(const double* v, const std::size_t* offset, const double* u, double* out) {
+    if constexpr (A == D) {
+        for (std::size_t c = 0; c < C; ++c)
+            out[c] = v[c];
+    } else {
+        double lower[C], upper[C];
+        blend_from<A + 1, D, C>(v, offset, u, lower);
+        blend_from<A + 1, D, C>(v + offset[A], offset, u, upper);
+        for (std::size_t c = 0; c < C; ++c)
+            out[c] = (1.0 - u[A]) * lower[c] + u[A] * upper[c];
+    }
+}
+
+template <std::size_t D, std::size_t C>
+inline unsigned interpolate(const LookupTable& t, const double* x, double* out, bool extrapolate,
+                            unsigned* hints) {
+    CellPosition p[D];
+    unsigned flags = 0, nan = 0;
+    for (std::size_t a = 0; a < D; ++a) {
+        p[a] = t.axes[a].locate(x[a], extrapolate, hints ? hints + a : nullptr);
+        flags |= p[a].flags << (3 * a);
+        nan |= p[a].flags & 4u;
+    }
+    if (nan) {
+        for (std::size_t c = 0; c < C; ++c)
+            out[c] = std::numeric_limits<double>::quiet_NaN();
+        return flags;
+    }
+    std::size_t base = 0, stride = 1, step[D];
+    double u[D];
+    for (std::size_t a = D; a-- > 0;) {
+        base += p[a].index * stride;
+        step[a] = t.axes[a].size() > 1 ? stride : 0; // a single breakpoint: fraction 0
+        u[a] = p[a].fraction;
+        stride *= t.axes[a].size();
+    }
+    std::size_t offset[D];
+    for (std::size_t a = 0; a < D; ++a)
+        offset[a] = step[a] * C;
+    blend_from<0, D, C>(t.values.data() + base * C, offset, u, out);
+    if ((t.clean_cells.empty() || !t.clean_cells[base]) && corner_flagged<D>(t, base, step, u))
+        flags |= PROPLOAD_RT_FLAGGED_POINT;
+    return flags;
+}
+
+} // namespace propload::rt
