@@ -87,7 +87,7 @@ set_target_properties(propload_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # generate, inspect, export, lookup: loaded by propload only when one of them runs, so that the
 # model commands do not pay HDF5's shared libraries at every start.
-add_library(propload_table_commands MODULE cli/table_commands.cpp cli/table_module.cpp)
+add_library(propload_table_commands MODULE cli/table_commands.cpp cli/table_module.cpp cli/table_probe.cpp)
 set_target_properties(propload_table_commands PROPERTIES PREFIX "lib" INSTALL_RPATH_USE_LINK_PATH TRUE)
 target_link_libraries(propload_table_commands PRIVATE propload_table propload_cli propload_warnings)
 install(TARGETS propload_table_commands LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/propload)

@@ -57,6 +57,11 @@ add_test(NAME cross_flow_export_table COMMAND $<TARGET_FILE:propload> generate -
 set_tests_properties(cross_flow_export_table PROPERTIES FIXTURES_SETUP cross_flow_export)
 set_tests_properties(cli_export_jsbsim_format_2 PROPERTIES FIXTURES_REQUIRED cross_flow_export)
 
+# A file on which HDF5 itself crashes, without a digest to protect it: refused, not a crash.
+propload_cli(hdf5_crash_inspect 2 "hdf5_crash_no_digest.h5: " inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/hdf5_crash_no_digest.h5 --check)
+propload_cli(hdf5_crash_lookup 2 "hdf5_crash_no_digest.h5: " lookup --table ${CMAKE_CURRENT_SOURCE_DIR}/data/hdf5_crash_no_digest.h5 --case ${PROJECT_SOURCE_DIR}/cases/thesis_listing31/case.xml --J 1 --pitch-deg 30)
+propload_cli(hdf5_crash_export 2 "hdf5_crash_no_digest.h5: " export ${CMAKE_CURRENT_SOURCE_DIR}/data/hdf5_crash_no_digest.h5 ${CMAKE_CURRENT_BINARY_DIR}/never.bin)
+
 # Every bundled case file is valid against the schema.
 file(GLOB case_files ${PROJECT_SOURCE_DIR}/cases/*/case.xml)
 add_test(NAME schema_cases COMMAND xmllint --noout --schema ${PROJECT_SOURCE_DIR}/schemas/propeller.xsd ${case_files})

@@ -11,6 +11,7 @@
 #include "point_options.hpp"
 #include "propload/runtime.h"
 #include "provenance.hpp"
+#include "table_probe.hpp"
 #include "rt_binary.hpp"
 #include "sha256.hpp"
 #include "table_file.hpp"
@@ -216,6 +217,7 @@ int run_inspect(int argc, char** argv) {
                             "usage: propload inspect FILE.h5 [--check] [--json]", &positional)) {
         return exit_ok;
     }
+    probe_table_file(path);
     const auto problem = check ? check_table(path) : std::string();
     const auto s = summarise_table(path);
     if (json) {
@@ -324,6 +326,7 @@ int run_lookup(int argc, char** argv) {
     const OperatingPoint op = single_point(propeller, axes);
     propload_rt_table* table = nullptr;
     char err[512];
+    probe_table_file(table_path);
     if (propload_rt_open(table_path.c_str(), &table, err, sizeof err) != 0) throw InputError(err);
     double looked_up[6];
     const unsigned flags = propload_rt_steady(table, op.advance_ratio, op.pitch_rad, op.alpha_rad,
@@ -389,12 +392,14 @@ int run_export(int argc, char** argv) {
         const auto hub = parse_number_list(hub_location_text, "hub-location-m");
         if (hub.size() != 3) throw InputError("--hub-location-m: three numbers X,Y,Z expected");
         std::copy(hub.begin(), hub.end(), jsbsim.hub_location_m.begin());
+        probe_table_file(input);
         const auto files = export_jsbsim(input, output, jsbsim);
         std::cerr << "wrote " << files.propeller << " and " << files.inclined_flow << '\n';
         return exit_ok;
     }
     if (format != "rt-binary")
         throw InputError("--format must be rt-binary or jsbsim, not '" + format + "'");
+    probe_table_file(input);
     rt::TableSet set;
     if (const auto problem = rt::load_table_file(input, set); !problem.empty())
         throw InputError(problem);

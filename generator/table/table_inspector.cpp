@@ -1,6 +1,7 @@
 #include "table_inspector.hpp"
 
 #include "../io/input_error.hpp"
+#include "file_digest.hpp"
 #include "hdf5_attributes.hpp"
 #include "hdf5_global_heap.hpp"
 #include "hdf5_storage.hpp"
@@ -44,6 +45,11 @@ TableSummary::Axis read_axis(hid_t file, const std::string& group, const char* n
 } // namespace
 
 TableSummary summarise_table(const std::string& path) {
+    // A digest that differs: the file was damaged after it was completed; its structures are not
+    // parsed (HDF5 may crash on them).
+    if (rt::check_file_digest(path) == rt::FileDigest::differs)
+        throw InputError(path + ": checksum mismatch: the file's SHA-256 is not the one stored "
+                                "when it was completed (corrupted)");
     if (const auto problem = rt::global_heap_problem(path); !problem.empty())
         throw InputError(path + ": " + problem);
     rt::QuietHdf5Errors quiet;
