@@ -52,6 +52,7 @@ add_library(propload_table STATIC
   table/hdf5_write.cpp
   table/cross_flow_tables.cpp
   table/breakpoint_placement.cpp
+  table/progress_log.cpp
   table/cross_flow_writer.cpp
   table/cross_flow_generator.cpp
   table/table_generator.cpp

@@ -74,7 +74,7 @@ propload_cli(unsteady_nan_freq 2 "--freq: 'nan' is not a finite number" unsteady
 propload_cli(unsteady_bad_wrt 2 "--wrt must be 'alpha' or 'beta', not 'gamma'" unsteady --case ${navy} --J 0.8 --beta75-deg 25 --freq 1 --wrt gamma)
 
 # Table generation on real files (h5diff, h5py from Debian's hdf5-tools and python3-h5py).
-foreach(t threads resume damage h5py file_size_limit replace_killed user_block)
+foreach(t threads resume resume_v2 damage h5py file_size_limit replace_killed user_block)
   add_test(NAME table_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/table/table_tests.sh $<TARGET_FILE:propload>
                                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/table_${t} ${t})
 endforeach()

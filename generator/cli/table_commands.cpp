@@ -37,6 +37,8 @@ namespace {
 std::string options_json(const GridSpec& grid) {
     JsonObject o;
     o.number("tolerance", grid.tolerance).boolean("phase_lag", grid.phase_lag);
+    if (grid.format_version == 2 && grid.target_error > 0.0)
+        o.integer("max_points", static_cast<long>(grid.max_points));
     if (grid.unsteady_tolerance != grid.tolerance)
         o.number("unsteady_tolerance", grid.unsteady_tolerance);
     if (grid.format_version == 2) o.number("target_error", grid.target_error);
@@ -74,6 +76,9 @@ void print_cross_flow_report(const std::string& output, const GridSpec& grid,
                  "%.2f s, unsteady %.2f s), %ld flagged\n",
                  output.c_str(), r.steady_points, r.unsteady_points, r.seconds, r.steady_seconds,
                  r.unsteady_seconds, r.flagged_points);
+    if (r.resumed_evaluations > 0)
+        std::fprintf(stderr, "  %ld model evaluations taken from %s.progress (--resume)\n",
+                     r.resumed_evaluations, output.c_str());
     if (grid.target_error > 0.0)
         std::fprintf(stderr, "  breakpoints placed for a target error of %g: %ld model evaluations%s\n",
                      grid.target_error, r.placement_evaluations,
@@ -138,9 +143,6 @@ int run_generate(int argc, char** argv) {
     }
     if (settings.achieved_error_points < 0 || settings.achieved_error_points > 1000000)
         throw InputError("--error-points must lie in [0, 1000000]");
-    if (grid.format_version == 2 && settings.resume)
-        throw InputError(grid_path + ": a table of format version 2 is written whole when it is "
-                                     "done (a killed run leaves no table): rerun without --resume");
     TableProvenance p;
     p.program_version = program_version();
     p.creation_time = iso8601_now();

@@ -9,21 +9,17 @@
 namespace propload {
 
 void evaluate_nodes(const Propeller& propeller, const SteadyOptions& options,
-                    const std::vector<NodeKey>& nodes, std::map<NodeKey, ReferenceSample>& samples,
-                    int threads) {
+                    const std::vector<NodeKey>& nodes, ProgressLog& store, int threads) {
     std::vector<NodeKey> missing;
     for (const auto& n : nodes) {
-        if (!samples.count(n)) missing.push_back(n);
+        if (!store.steady().count(n)) missing.push_back(n);
     }
     std::sort(missing.begin(), missing.end());
     missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
-    std::vector<ReferenceSample> computed(missing.size());
     parallel_for(missing.size(), threads, [&](std::size_t k) {
-        computed[k] = reference_sample(propeller, options, missing[k][0], missing[k][1],
-                                       missing[k][2]);
+        store.append(missing[k], reference_sample(propeller, options, missing[k][0], missing[k][1],
+                                                  missing[k][2]));
     });
-    for (std::size_t k = 0; k < missing.size(); ++k)
-        samples.emplace(missing[k], computed[k]);
 }
 
 namespace {
@@ -45,19 +41,20 @@ NodeKey node_on_line(std::size_t axis, double along, const std::pair<double, dou
 
 Placement place_breakpoints(const Propeller& propeller, const SteadyOptions& options,
                             const std::array<std::vector<double>, 3>& start, double target_error,
-                            std::size_t max_points, int threads) {
+                            std::size_t max_points, ProgressLog& store, int threads) {
     Placement result;
+    const auto& samples = store.steady();
     result.axes = start;
     std::vector<NodeKey> grid;
     for (const double a : start[0])
         for (const double p : start[1])
             for (const double c : start[2])
                 grid.push_back({a, p, c});
-    evaluate_nodes(propeller, options, grid, result.samples, threads);
+    evaluate_nodes(propeller, options, grid, store, threads);
     std::vector<double> values;
     for (const auto& n : grid)
-        values.insert(values.end(), result.samples.at(n).coefficients.begin(),
-                      result.samples.at(n).coefficients.end());
+        values.insert(values.end(), samples.at(n).coefficients.begin(),
+                      samples.at(n).coefficients.end());
     const auto range = component_ranges(values);
 
     for (std::size_t axis = 0; axis < 3; ++axis) {
@@ -75,15 +72,15 @@ Placement place_breakpoints(const Propeller& propeller, const SteadyOptions& opt
             for (const auto& [lo, hi] : queue)
                 for (const auto& line : lines)
                     midpoints.push_back(node_on_line(axis, 0.5 * (lo + hi), line));
-            evaluate_nodes(propeller, options, midpoints, result.samples, threads);
+            evaluate_nodes(propeller, options, midpoints, store, threads);
             std::vector<std::pair<double, double>> next;
             for (const auto& [lo, hi] : queue) {
                 const double mid = 0.5 * (lo + hi);
                 double error = 0.0;
                 for (const auto& line : lines) {
-                    const auto& f0 = result.samples.at(node_on_line(axis, lo, line));
-                    const auto& f1 = result.samples.at(node_on_line(axis, hi, line));
-                    const auto& fm = result.samples.at(node_on_line(axis, mid, line));
+                    const auto& f0 = samples.at(node_on_line(axis, lo, line));
+                    const auto& f1 = samples.at(node_on_line(axis, hi, line));
+                    const auto& fm = samples.at(node_on_line(axis, mid, line));
                     const double weight = f0.stalled || f1.stalled || fm.stalled ? 0.1 : 1.0;
                     for (std::size_t k = 0; k < 6; ++k) {
                         const double e = std::abs(fm.coefficients[k] -

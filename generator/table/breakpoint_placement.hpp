@@ -12,9 +12,11 @@
 // loads have kinks there that no spacing resolves; stalled flow is held to 10 E). Placement
 // stops when every interval meets its target or the table would exceed max_points.
 //
-// The midpoints that become nodes are kept, and the table's fill takes them from `samples`.
+// Every evaluation is kept in the store (and its log), and the table's fill takes the midpoints
+// that became nodes from there.
 // The error achieved is measured afterwards on fresh random points (cross_flow_generator).
 #include "cross_flow_tables.hpp"
+#include "progress_log.hpp"
 
 #include <array>
 #include <map>
@@ -22,21 +24,17 @@
 
 namespace propload {
 
-using NodeKey = std::array<double, 3>; // (J_axial, pitch, J_cross)
-
 struct Placement {
     std::array<std::vector<double>, 3> axes;
-    std::map<NodeKey, ReferenceSample> samples; // every model evaluation made
     bool budget_reached = false;
 };
 
 Placement place_breakpoints(const Propeller& propeller, const SteadyOptions& options,
                             const std::array<std::vector<double>, 3>& start, double target_error,
-                            std::size_t max_points, int threads);
+                            std::size_t max_points, ProgressLog& store, int threads);
 
-// Evaluates the nodes not yet in samples, on `threads` threads.
+// Evaluates the nodes not yet in the store, on `threads` threads, and keeps them there.
 void evaluate_nodes(const Propeller& propeller, const SteadyOptions& options,
-                    const std::vector<NodeKey>& nodes, std::map<NodeKey, ReferenceSample>& samples,
-                    int threads);
+                    const std::vector<NodeKey>& nodes, ProgressLog& store, int threads);
 
 } // namespace propload

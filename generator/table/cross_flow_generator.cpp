@@ -6,6 +6,8 @@
 #include "cross_flow_writer.hpp"
 #include "lookup_table.hpp"
 #include "parallel_for.hpp"
+#include "progress_log.hpp"
+#include "sha256.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -34,15 +36,15 @@ void require_finite(bool finite, double j_axial, double pitch_rad, double j_cros
 }
 
 void fill_steady(const Propeller& propeller, const SteadyOptions& options, CrossFlowTables& t,
-                 std::map<NodeKey, ReferenceSample>& samples, int threads) {
+                 ProgressLog& store, int threads) {
     std::vector<NodeKey> nodes;
     for (const double a : t.j_axial)
         for (const double p : t.pitch_rad)
             for (const double c : t.j_cross)
                 nodes.push_back({a, p, c});
-    evaluate_nodes(propeller, options, nodes, samples, threads);
+    evaluate_nodes(propeller, options, nodes, store, threads);
     for (const auto& n : nodes) {
-        const auto& s = samples.at(n);
+        const auto& s = store.steady().at(n);
         require_finite(std::all_of(s.coefficients.begin(), s.coefficients.end(),
                                    [](double v) { return std::isfinite(v); }),
                        n[0], n[1], n[2]);
@@ -53,7 +55,7 @@ void fill_steady(const Propeller& propeller, const SteadyOptions& options, Cross
 }
 
 void fill_unsteady(const Propeller& propeller, const SteadyOptions& options, CrossFlowTables& t,
-                   int threads) {
+                   ProgressLog& store, int threads) {
     const std::size_t np = t.unsteady_pitch_rad.size(), nc = t.unsteady_j_cross.size(),
                       nf = t.freq.size();
     const std::size_t nodes = t.unsteady_j_axial.size() * np * nc;
@@ -63,25 +65,41 @@ void fill_unsteady(const Propeller& propeller, const SteadyOptions& options, Cro
     parallel_for(nodes, threads, [&](std::size_t k) {
         const double ja = t.unsteady_j_axial[k / (np * nc)], p = t.unsteady_pitch_rad[(k / nc) % np],
                      jc = t.unsteady_j_cross[k % nc];
-        const OperatingPoint op = reference_operating_point(ja, p, jc);
-        const auto a = unsteady_derivatives(propeller, op, InflowAngle::alpha, t.freq, options);
-        const auto b = unsteady_derivatives(propeller, op, InflowAngle::beta, t.freq, options);
-        for (std::size_t f = 0; f < nf; ++f) {
-            require_finite(all_finite(a.derivatives[f]) && all_finite(b.derivatives[f]), ja, p, jc);
-            std::copy(a.derivatives[f].begin(), a.derivatives[f].end(),
-                      t.d_alpha.begin() + static_cast<long>((k * nf + f) * 6));
-            std::copy(b.derivatives[f].begin(), b.derivatives[f].end(),
-                      t.d_beta.begin() + static_cast<long>((k * nf + f) * 6));
-            t.unsteady_status[k * nf + f] =
-                a.converged() && b.converged() ? rt::converged : rt::flagged;
+        const NodeKey key{ja, p, jc};
+        UnsteadyNode node;
+        if (const auto kept = store.unsteady().find(key);
+            kept != store.unsteady().end() && kept->second.status.size() == nf) {
+            node = kept->second; // from the progress log of an interrupted run
+        } else {
+            const OperatingPoint op = reference_operating_point(ja, p, jc);
+            const auto a = unsteady_derivatives(propeller, op, InflowAngle::alpha, t.freq, options);
+            const auto b = unsteady_derivatives(propeller, op, InflowAngle::beta, t.freq, options);
+            for (std::size_t f = 0; f < nf; ++f) {
+                require_finite(all_finite(a.derivatives[f]) && all_finite(b.derivatives[f]), ja,
+                               p, jc);
+                node.d_alpha.insert(node.d_alpha.end(), a.derivatives[f].begin(),
+                                    a.derivatives[f].end());
+                node.d_beta.insert(node.d_beta.end(), b.derivatives[f].begin(),
+                                   b.derivatives[f].end());
+                node.status.push_back(a.converged() && b.converged() ? rt::converged
+                                                                     : rt::flagged);
+            }
+            store.append(key, node);
         }
+        std::copy(node.d_alpha.begin(), node.d_alpha.end(),
+                  t.d_alpha.begin() + static_cast<long>(k * nf * 6));
+        std::copy(node.d_beta.begin(), node.d_beta.end(),
+                  t.d_beta.begin() + static_cast<long>(k * nf * 6));
+        std::copy(node.status.begin(), node.status.end(),
+                  t.unsteady_status.begin() + static_cast<long>(k * nf));
     });
 }
 
 // The steady table against the model at `points` random points of its box (seeded, so the same
 // grid gives the same points; a point on a node has probability zero).
 AchievedError measure_achieved_error(const Propeller& propeller, const SteadyOptions& options,
-                                     const CrossFlowTables& t, int points, int threads) {
+                                     const CrossFlowTables& t, int points, ProgressLog& store,
+                                     int threads) {
     rt::LookupTable table;
     table.dimensions = 3;
     table.axes[0] = rt::GridAxis(t.j_axial);
@@ -97,19 +115,17 @@ AchievedError measure_achieved_error(const Propeller& propeller, const SteadyOpt
     std::vector<NodeKey> where(static_cast<std::size_t>(std::max(points, 0)));
     for (auto& w : where)
         w = {uniform(t.j_axial), uniform(t.pitch_rad), uniform(t.j_cross)};
-    std::vector<ReferenceSample> direct(where.size());
-    parallel_for(where.size(), threads, [&](std::size_t k) {
-        direct[k] = reference_sample(propeller, options, where[k][0], where[k][1], where[k][2]);
-    });
+    evaluate_nodes(propeller, options, where, store, threads);
     AchievedError e;
     for (std::size_t k = 0; k < where.size(); ++k) {
+        const ReferenceSample& direct = store.steady().at(where[k]);
         double interpolated[6];
         table.evaluate(where[k].data(), interpolated, false, nullptr);
-        const int regime = direct[k].stalled ? 1 : 0;
+        const int regime = direct.stalled ? 1 : 0;
         ++e.samples[regime];
         for (std::size_t c = 0; c < 6; ++c) {
             const double d =
-                std::abs(interpolated[c] - direct[k].coefficients[c]) / t.component_range[c];
+                std::abs(interpolated[c] - direct.coefficients[c]) / t.component_range[c];
             e.max[regime][c] = std::max(e.max[regime][c], d);
             e.rms[regime][c] += d * d;
         }
@@ -119,6 +135,61 @@ AchievedError measure_achieved_error(const Propeller& propeller, const SteadyOpt
             r = e.samples[regime] ? std::sqrt(r / e.samples[regime]) : 0.0;
     }
     return e;
+}
+
+// The phases of a generation, every evaluation kept in store.
+void generate_into(const Propeller& propeller, const GridSpec& grid, const std::string& output,
+                   const TableProvenance& provenance, const GenerateSettings& settings,
+                   int threads, const SteadyOptions& options, ProgressLog& store,
+                   GenerateReport& report) {
+    const auto start = Clock::now();
+    const auto say = [&](const char* what) {
+        if (settings.progress) std::fprintf(stderr, "  %s (%.1f s)\n", what, seconds_since(start));
+    };
+    CrossFlowTables t;
+    t.target_error = grid.target_error;
+
+    if (grid.steady) {
+        const auto steady_start = Clock::now();
+        Placement placement;
+        placement.axes = {grid.j_axial, grid.pitch_rad, grid.j_cross};
+        if (grid.target_error > 0.0) {
+            say("placing breakpoints");
+            placement = place_breakpoints(propeller, options, placement.axes, grid.target_error,
+                                          grid.max_points, store, threads);
+            report.placement_evaluations = static_cast<long>(store.steady().size());
+            report.budget_reached = placement.budget_reached;
+        }
+        t.j_axial = placement.axes[0];
+        t.pitch_rad = placement.axes[1];
+        t.j_cross = placement.axes[2];
+        say("filling the steady table");
+        fill_steady(propeller, options, t, store, threads);
+        report.steady_points = static_cast<long>(t.steady_status.size());
+        report.flagged_points += std::count(t.steady_status.begin(), t.steady_status.end(),
+                                            static_cast<std::uint8_t>(rt::flagged));
+        say("measuring the achieved error");
+        t.achieved = measure_achieved_error(propeller, options, t, settings.achieved_error_points,
+                                            store, threads);
+        report.achieved = t.achieved;
+        report.steady_seconds = seconds_since(steady_start);
+    }
+    if (grid.unsteady) {
+        const auto unsteady_start = Clock::now();
+        say("filling the unsteady tables");
+        t.unsteady_j_axial = grid.j_axial;
+        t.unsteady_pitch_rad = grid.pitch_rad;
+        t.unsteady_j_cross = grid.j_cross;
+        t.freq = grid.freq;
+        SteadyOptions unsteady_options = options;
+        unsteady_options.integration.tolerance = grid.unsteady_tolerance;
+        fill_unsteady(propeller, unsteady_options, t, store, threads);
+        report.unsteady_points = static_cast<long>(t.unsteady_status.size());
+        report.flagged_points += std::count(t.unsteady_status.begin(), t.unsteady_status.end(),
+                                            static_cast<std::uint8_t>(rt::flagged));
+        report.unsteady_seconds = seconds_since(unsteady_start);
+    }
+    write_cross_flow_table(output, grid, provenance, t);
 }
 
 } // namespace
@@ -134,53 +205,21 @@ GenerateReport generate_cross_flow_table(const Propeller& propeller, const GridS
     SteadyOptions options;
     options.integration.tolerance = grid.tolerance;
     options.phase_lag = grid.phase_lag;
-    const auto say = [&](const char* what) {
-        if (settings.progress) std::fprintf(stderr, "  %s (%.1f s)\n", what, seconds_since(start));
-    };
     GenerateReport report;
-    CrossFlowTables t;
-    t.target_error = grid.target_error;
-    if (grid.steady) {
-        const auto steady_start = Clock::now();
-        Placement placement;
-        placement.axes = {grid.j_axial, grid.pitch_rad, grid.j_cross};
-        if (grid.target_error > 0.0) {
-            say("placing breakpoints");
-            placement = place_breakpoints(propeller, options, placement.axes, grid.target_error,
-                                          grid.max_points, threads);
-            report.placement_evaluations = static_cast<long>(placement.samples.size());
-            report.budget_reached = placement.budget_reached;
-        }
-        t.j_axial = placement.axes[0];
-        t.pitch_rad = placement.axes[1];
-        t.j_cross = placement.axes[2];
-        say("filling the steady table");
-        fill_steady(propeller, options, t, placement.samples, threads);
-        report.steady_points = static_cast<long>(t.steady_status.size());
-        report.flagged_points += std::count(t.steady_status.begin(), t.steady_status.end(),
-                                            static_cast<std::uint8_t>(rt::flagged));
-        say("measuring the achieved error");
-        t.achieved = measure_achieved_error(propeller, options, t, settings.achieved_error_points,
-                                            threads);
-        report.achieved = t.achieved;
-        report.steady_seconds = seconds_since(steady_start);
+    // Every model evaluation goes to OUT.progress as it is made: --resume takes them back.
+    const std::string identity = rt::sha256_hex(provenance.case_xml + '\n' + provenance.grid_xml +
+                                                '\n' + provenance.options_json + '\n' +
+                                                std::to_string(grid.max_points));
+    ProgressLog store(output + ".progress", identity, settings.resume);
+    report.resumed_evaluations = static_cast<long>(store.records_read());
+    try {
+        generate_into(propeller, grid, output, provenance, settings, threads, options, store,
+                      report);
+    } catch (const InputError& e) {
+        throw InputError(std::string(e.what()) + "; the model evaluations made so far are kept in " +
+                         output + ".progress: rerun with --resume");
     }
-    if (grid.unsteady) {
-        const auto unsteady_start = Clock::now();
-        say("filling the unsteady tables");
-        t.unsteady_j_axial = grid.j_axial;
-        t.unsteady_pitch_rad = grid.pitch_rad;
-        t.unsteady_j_cross = grid.j_cross;
-        t.freq = grid.freq;
-        SteadyOptions unsteady_options = options;
-        unsteady_options.integration.tolerance = grid.unsteady_tolerance;
-        fill_unsteady(propeller, unsteady_options, t, threads);
-        report.unsteady_points = static_cast<long>(t.unsteady_status.size());
-        report.flagged_points += std::count(t.unsteady_status.begin(), t.unsteady_status.end(),
-                                            static_cast<std::uint8_t>(rt::flagged));
-        report.unsteady_seconds = seconds_since(unsteady_start);
-    }
-    write_cross_flow_table(output, grid, provenance, t);
+    store.remove();
     report.seconds = seconds_since(start);
     return report;
 }

@@ -30,6 +30,8 @@ struct CrossFlowTables {
     AchievedError achieved;
 };
 
+using NodeKey = std::array<double, 3>; // a node of the steady table: (J_axial, pitch, J_cross)
+
 // The operating point of a reference-frame node: J = |(J_axial, J_cross)|, alpha = theta.
 OperatingPoint reference_operating_point(double j_axial, double pitch_rad, double j_cross);
 

@@ -28,6 +28,7 @@ struct GenerateReport {
     ErrorEstimate steady_error, d_alpha_error, d_beta_error;
     // Version 2.
     long placement_evaluations = 0; // model evaluations made to place the breakpoints
+    long resumed_evaluations = 0;   // taken back from the progress log (--resume)
     bool budget_reached = false;    // placement stopped at the grid's maxPoints
     AchievedError achieved;
 };

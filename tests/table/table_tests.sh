@@ -41,6 +41,28 @@ resume)
   h5diff full.h5 killed.h5 /steady/coefficients || fail "resumed coefficients differ"
   h5diff full.h5 killed.h5 /steady/status || fail "resumed status differs"
   ;;
+resume_v2)
+  # Format 2: a complete table at the output path survives a SIGKILL of its regeneration, the
+  # model evaluations made before the kill are kept in OUT.progress, and --resume takes them back
+  # and gives the datasets of an uninterrupted run.
+  v2="$src/tests/data/cross_flow_resume.grid.xml"
+  "$propload" generate --case "$thesis" --grid "$v2" -o full.h5 --threads 2 --quiet --error-points 200
+  cp full.h5 killed.h5
+  "$propload" generate --case "$thesis" --grid "$v2" -o killed.h5 --threads 2 --quiet --error-points 200 &
+  pid=$!
+  sleep 0.5
+  kill -9 "$pid" 2>/dev/null || fail "the run ended before it could be killed: make the grid longer"
+  wait "$pid" 2>/dev/null || true
+  [[ -s killed.h5.progress ]] || fail "no progress log after the kill"
+  "$propload" inspect killed.h5 --check >/dev/null || fail "the killed run damaged the complete table at its output path"
+  "$propload" generate --case "$thesis" --grid "$v2" -o killed.h5 --threads 2 --error-points 200 --resume >resume.txt 2>&1 || { cat resume.txt; fail "resume failed"; }
+  cat resume.txt
+  grep -Eq "[1-9][0-9]* model evaluations taken from killed.h5.progress" resume.txt || fail "resume took nothing from the progress log"
+  [[ ! -e killed.h5.progress ]] || fail "the progress log is left after the table was written"
+  for d in /steady/J_axial /steady/pitch /steady/J_cross /steady/coefficients /steady/status /unsteady/d_alpha /unsteady/d_beta /unsteady/status; do
+    h5diff full.h5 killed.h5 "$d" || fail "resumed $d differs"
+  done
+  ;;
 damage)
   # A flipped byte in a chunk and a truncated file are detected; a foreign HDF5 file is refused.
   "$propload" generate --case "$thesis" --grid "$small" -o good.h5 --quiet
