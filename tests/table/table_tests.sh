@@ -122,6 +122,20 @@ file_size_limit)
   [[ $rc -eq 2 ]] || { cat out.txt; fail "export past the file size limit: exit $rc, expected 2"; }
   grep -q "complete.bin: cannot write" out.txt || { cat out.txt; fail "export: no message"; }
   [[ ! -e complete.bin.partial && ! -e complete.bin ]] || fail "export: a stale file is left"
+  # Format 2: the table file is written last; a limit hit there leaves no table, keeps the
+  # progress log, and --resume without the limit finishes from it.
+  v2="$src/tests/data/cross_flow_small.grid.xml"
+  set +e
+  (ulimit -f 48; "$propload" generate --case "$thesis" --grid "$v2" -o limited2.h5 --quiet --error-points 0) >out.txt 2>&1; rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || { cat out.txt; fail "format 2, file size limit: exit $rc, expected 2"; }
+  grep -q "File too large" out.txt || { cat out.txt; fail "format 2, file size limit: no clear message"; }
+  grep -q "rerun with --resume" out.txt || { cat out.txt; fail "format 2: no word on --resume"; }
+  [[ ! -e limited2.h5 && ! -e limited2.h5.partial ]] || fail "format 2: a half-made table is left"
+  [[ -s limited2.h5.progress ]] || fail "format 2: the progress log is lost"
+  "$propload" generate --case "$thesis" --grid "$v2" -o limited2.h5 --error-points 0 --resume >out.txt 2>&1 || { cat out.txt; fail "format 2: resume after the limit failed"; }
+  grep -Eq "[1-9][0-9]* model evaluations taken from" out.txt || { cat out.txt; fail "format 2: nothing taken from the progress log"; }
+  "$propload" inspect limited2.h5 --check >/dev/null || fail "format 2: the resumed table is not valid"
   # A successful regeneration replaces it.
   "$propload" generate --case "$thesis" --grid "$small" -o complete.h5 --quiet
   "$propload" inspect complete.h5 --json | grep -q '"axis_J_size": 3' || fail "the regenerated table did not replace the old one"
