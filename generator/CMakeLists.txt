@@ -53,6 +53,7 @@ add_library(propload_table STATIC
   table/cross_flow_tables.cpp
   table/breakpoint_placement.cpp
   table/progress_log.cpp
+  table/workers.cpp
   table/cross_flow_writer.cpp
   table/cross_flow_generator.cpp
   table/table_generator.cpp

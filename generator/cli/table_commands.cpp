@@ -170,9 +170,8 @@ int run_generate(int argc, char** argv) {
     }
 #endif
     if (grid.format_version == 2) {
-        if (parallel) throw InputError("tables of format version 2 are generated on threads only");
         const auto report =
-            generate_cross_flow_table(case_file.propeller, grid, output, p, settings);
+            generate_cross_flow_table(case_file.propeller, grid, output, p, settings, parallel);
         if (report_here) print_cross_flow_report(output, grid, report);
         return report.flagged_points == 0 ? exit_ok : exit_unconverged;
     }

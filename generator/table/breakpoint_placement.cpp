@@ -1,7 +1,5 @@
 #include "breakpoint_placement.hpp"
 
-#include "parallel_for.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -9,17 +7,30 @@
 namespace propload {
 
 void evaluate_nodes(const Propeller& propeller, const SteadyOptions& options,
-                    const std::vector<NodeKey>& nodes, ProgressLog& store, int threads) {
+                    const std::vector<NodeKey>& nodes, ProgressLog& store, const Workers& workers) {
     std::vector<NodeKey> missing;
     for (const auto& n : nodes) {
         if (!store.steady().count(n)) missing.push_back(n);
     }
     std::sort(missing.begin(), missing.end());
     missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
-    parallel_for(missing.size(), threads, [&](std::size_t k) {
-        store.append(missing[k], reference_sample(propeller, options, missing[k][0], missing[k][1],
-                                                  missing[k][2]));
-    });
+    // A sample travels as 8 doubles: the six coefficients, converged, stalled.
+    workers.run(
+        missing.size(), 8,
+        [&](std::size_t k, double* out) {
+            const auto s =
+                reference_sample(propeller, options, missing[k][0], missing[k][1], missing[k][2]);
+            std::copy(s.coefficients.begin(), s.coefficients.end(), out);
+            out[6] = s.converged ? 1.0 : 0.0;
+            out[7] = s.stalled ? 1.0 : 0.0;
+        },
+        [&](std::size_t k, const double* in) {
+            ReferenceSample s;
+            std::copy(in, in + 6, s.coefficients.begin());
+            s.converged = in[6] != 0.0;
+            s.stalled = in[7] != 0.0;
+            store.append(missing[k], s);
+        });
 }
 
 namespace {
@@ -41,7 +52,7 @@ NodeKey node_on_line(std::size_t axis, double along, const std::pair<double, dou
 
 Placement place_breakpoints(const Propeller& propeller, const SteadyOptions& options,
                             const std::array<std::vector<double>, 3>& start, double target_error,
-                            std::size_t max_points, ProgressLog& store, int threads) {
+                            std::size_t max_points, ProgressLog& store, const Workers& workers) {
     Placement result;
     const auto& samples = store.steady();
     result.axes = start;
@@ -50,7 +61,7 @@ Placement place_breakpoints(const Propeller& propeller, const SteadyOptions& opt
         for (const double p : start[1])
             for (const double c : start[2])
                 grid.push_back({a, p, c});
-    evaluate_nodes(propeller, options, grid, store, threads);
+    evaluate_nodes(propeller, options, grid, store, workers);
     std::vector<double> values;
     for (const auto& n : grid)
         values.insert(values.end(), samples.at(n).coefficients.begin(),
@@ -72,7 +83,7 @@ Placement place_breakpoints(const Propeller& propeller, const SteadyOptions& opt
             for (const auto& [lo, hi] : queue)
                 for (const auto& line : lines)
                     midpoints.push_back(node_on_line(axis, 0.5 * (lo + hi), line));
-            evaluate_nodes(propeller, options, midpoints, store, threads);
+            evaluate_nodes(propeller, options, midpoints, store, workers);
             std::vector<std::pair<double, double>> next;
             for (const auto& [lo, hi] : queue) {
                 const double mid = 0.5 * (lo + hi);

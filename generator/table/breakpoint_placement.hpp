@@ -17,6 +17,7 @@
 // The error achieved is measured afterwards on fresh random points (cross_flow_generator).
 #include "cross_flow_tables.hpp"
 #include "progress_log.hpp"
+#include "workers.hpp"
 
 #include <array>
 #include <map>
@@ -31,10 +32,10 @@ struct Placement {
 
 Placement place_breakpoints(const Propeller& propeller, const SteadyOptions& options,
                             const std::array<std::vector<double>, 3>& start, double target_error,
-                            std::size_t max_points, ProgressLog& store, int threads);
+                            std::size_t max_points, ProgressLog& store, const Workers& workers);
 
-// Evaluates the nodes not yet in the store, on `threads` threads, and keeps them there.
+// Evaluates the nodes not yet in the store, by the workers, and keeps them there.
 void evaluate_nodes(const Propeller& propeller, const SteadyOptions& options,
-                    const std::vector<NodeKey>& nodes, ProgressLog& store, int threads);
+                    const std::vector<NodeKey>& nodes, ProgressLog& store, const Workers& workers);
 
 } // namespace propload

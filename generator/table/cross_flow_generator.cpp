@@ -5,7 +5,6 @@
 #include "breakpoint_placement.hpp"
 #include "cross_flow_writer.hpp"
 #include "lookup_table.hpp"
-#include "parallel_for.hpp"
 #include "progress_log.hpp"
 #include "sha256.hpp"
 
@@ -36,13 +35,13 @@ void require_finite(bool finite, double j_axial, double pitch_rad, double j_cros
 }
 
 void fill_steady(const Propeller& propeller, const SteadyOptions& options, CrossFlowTables& t,
-                 ProgressLog& store, int threads) {
+                 ProgressLog& store, const Workers& workers) {
     std::vector<NodeKey> nodes;
     for (const double a : t.j_axial)
         for (const double p : t.pitch_rad)
             for (const double c : t.j_cross)
                 nodes.push_back({a, p, c});
-    evaluate_nodes(propeller, options, nodes, store, threads);
+    evaluate_nodes(propeller, options, nodes, store, workers);
     for (const auto& n : nodes) {
         const auto& s = store.steady().at(n);
         require_finite(std::all_of(s.coefficients.begin(), s.coefficients.end(),
@@ -55,51 +54,70 @@ void fill_steady(const Propeller& propeller, const SteadyOptions& options, Cross
 }
 
 void fill_unsteady(const Propeller& propeller, const SteadyOptions& options, CrossFlowTables& t,
-                   ProgressLog& store, int threads) {
+                   ProgressLog& store, const Workers& workers) {
     const std::size_t np = t.unsteady_pitch_rad.size(), nc = t.unsteady_j_cross.size(),
                       nf = t.freq.size();
     const std::size_t nodes = t.unsteady_j_axial.size() * np * nc;
-    t.d_alpha.assign(nodes * nf * 6, {});
-    t.d_beta.assign(nodes * nf * 6, {});
-    t.unsteady_status.assign(nodes * nf, rt::not_computed);
-    parallel_for(nodes, threads, [&](std::size_t k) {
-        const double ja = t.unsteady_j_axial[k / (np * nc)], p = t.unsteady_pitch_rad[(k / nc) % np],
-                     jc = t.unsteady_j_cross[k % nc];
-        const NodeKey key{ja, p, jc};
-        UnsteadyNode node;
-        if (const auto kept = store.unsteady().find(key);
-            kept != store.unsteady().end() && kept->second.status.size() == nf) {
-            node = kept->second; // from the progress log of an interrupted run
-        } else {
+    const auto key_of = [&](std::size_t k) {
+        return NodeKey{t.unsteady_j_axial[k / (np * nc)], t.unsteady_pitch_rad[(k / nc) % np],
+                       t.unsteady_j_cross[k % nc]};
+    };
+    std::vector<NodeKey> missing; // not in the progress log of an interrupted run
+    for (std::size_t k = 0; k < nodes; ++k) {
+        const auto kept = store.unsteady().find(key_of(k));
+        if (kept == store.unsteady().end() || kept->second.status.size() != nf)
+            missing.push_back(key_of(k));
+    }
+    // A node travels as 25 nf doubles: d_alpha and d_beta (re, im of 6 per frequency), status.
+    workers.run(
+        missing.size(), 25 * nf,
+        [&](std::size_t k, double* out) {
+            const auto [ja, p, jc] = missing[k];
             const OperatingPoint op = reference_operating_point(ja, p, jc);
             const auto a = unsteady_derivatives(propeller, op, InflowAngle::alpha, t.freq, options);
             const auto b = unsteady_derivatives(propeller, op, InflowAngle::beta, t.freq, options);
             for (std::size_t f = 0; f < nf; ++f) {
                 require_finite(all_finite(a.derivatives[f]) && all_finite(b.derivatives[f]), ja,
                                p, jc);
-                node.d_alpha.insert(node.d_alpha.end(), a.derivatives[f].begin(),
-                                    a.derivatives[f].end());
-                node.d_beta.insert(node.d_beta.end(), b.derivatives[f].begin(),
-                                   b.derivatives[f].end());
-                node.status.push_back(a.converged() && b.converged() ? rt::converged
-                                                                     : rt::flagged);
+                for (std::size_t c = 0; c < 6; ++c) {
+                    const std::size_t at = 2 * (6 * f + c);
+                    out[at] = a.derivatives[f][c].real();
+                    out[at + 1] = a.derivatives[f][c].imag();
+                    out[12 * nf + at] = b.derivatives[f][c].real();
+                    out[12 * nf + at + 1] = b.derivatives[f][c].imag();
+                }
+                out[24 * nf + f] = a.converged() && b.converged() ? rt::converged : rt::flagged;
             }
-            store.append(key, node);
-        }
+        },
+        [&](std::size_t k, const double* in) {
+            UnsteadyNode node;
+            for (std::size_t i = 0; i < 6 * nf; ++i) {
+                node.d_alpha.emplace_back(in[2 * i], in[2 * i + 1]);
+                node.d_beta.emplace_back(in[12 * nf + 2 * i], in[12 * nf + 2 * i + 1]);
+            }
+            for (std::size_t f = 0; f < nf; ++f)
+                node.status.push_back(static_cast<std::uint8_t>(in[24 * nf + f]));
+            store.append(missing[k], node);
+        });
+    t.d_alpha.assign(nodes * nf * 6, {});
+    t.d_beta.assign(nodes * nf * 6, {});
+    t.unsteady_status.assign(nodes * nf, rt::not_computed);
+    for (std::size_t k = 0; k < nodes; ++k) {
+        const UnsteadyNode& node = store.unsteady().at(key_of(k));
         std::copy(node.d_alpha.begin(), node.d_alpha.end(),
                   t.d_alpha.begin() + static_cast<long>(k * nf * 6));
         std::copy(node.d_beta.begin(), node.d_beta.end(),
                   t.d_beta.begin() + static_cast<long>(k * nf * 6));
         std::copy(node.status.begin(), node.status.end(),
                   t.unsteady_status.begin() + static_cast<long>(k * nf));
-    });
+    }
 }
 
 // The steady table against the model at `points` random points of its box (seeded, so the same
 // grid gives the same points; a point on a node has probability zero).
 AchievedError measure_achieved_error(const Propeller& propeller, const SteadyOptions& options,
                                      const CrossFlowTables& t, int points, ProgressLog& store,
-                                     int threads) {
+                                     const Workers& workers) {
     rt::LookupTable table;
     table.dimensions = 3;
     table.axes[0] = rt::GridAxis(t.j_axial);
@@ -115,7 +133,7 @@ AchievedError measure_achieved_error(const Propeller& propeller, const SteadyOpt
     std::vector<NodeKey> where(static_cast<std::size_t>(std::max(points, 0)));
     for (auto& w : where)
         w = {uniform(t.j_axial), uniform(t.pitch_rad), uniform(t.j_cross)};
-    evaluate_nodes(propeller, options, where, store, threads);
+    evaluate_nodes(propeller, options, where, store, workers);
     AchievedError e;
     for (std::size_t k = 0; k < where.size(); ++k) {
         const ReferenceSample& direct = store.steady().at(where[k]);
@@ -140,7 +158,7 @@ AchievedError measure_achieved_error(const Propeller& propeller, const SteadyOpt
 // The phases of a generation, every evaluation kept in store.
 void generate_into(const Propeller& propeller, const GridSpec& grid, const std::string& output,
                    const TableProvenance& provenance, const GenerateSettings& settings,
-                   int threads, const SteadyOptions& options, ProgressLog& store,
+                   const Workers& workers, const SteadyOptions& options, ProgressLog& store,
                    GenerateReport& report) {
     const auto start = Clock::now();
     const auto say = [&](const char* what) {
@@ -156,7 +174,7 @@ void generate_into(const Propeller& propeller, const GridSpec& grid, const std::
         if (grid.target_error > 0.0) {
             say("placing breakpoints");
             placement = place_breakpoints(propeller, options, placement.axes, grid.target_error,
-                                          grid.max_points, store, threads);
+                                          grid.max_points, store, workers);
             report.placement_evaluations = static_cast<long>(store.steady().size());
             report.budget_reached = placement.budget_reached;
         }
@@ -164,13 +182,13 @@ void generate_into(const Propeller& propeller, const GridSpec& grid, const std::
         t.pitch_rad = placement.axes[1];
         t.j_cross = placement.axes[2];
         say("filling the steady table");
-        fill_steady(propeller, options, t, store, threads);
+        fill_steady(propeller, options, t, store, workers);
         report.steady_points = static_cast<long>(t.steady_status.size());
         report.flagged_points += std::count(t.steady_status.begin(), t.steady_status.end(),
                                             static_cast<std::uint8_t>(rt::flagged));
         say("measuring the achieved error");
         t.achieved = measure_achieved_error(propeller, options, t, settings.achieved_error_points,
-                                            store, threads);
+                                            store, workers);
         report.achieved = t.achieved;
         report.steady_seconds = seconds_since(steady_start);
     }
@@ -183,13 +201,23 @@ void generate_into(const Propeller& propeller, const GridSpec& grid, const std::
         t.freq = grid.freq;
         SteadyOptions unsteady_options = options;
         unsteady_options.integration.tolerance = grid.unsteady_tolerance;
-        fill_unsteady(propeller, unsteady_options, t, store, threads);
+        fill_unsteady(propeller, unsteady_options, t, store, workers);
         report.unsteady_points = static_cast<long>(t.unsteady_status.size());
         report.flagged_points += std::count(t.unsteady_status.begin(), t.unsteady_status.end(),
                                             static_cast<std::uint8_t>(rt::flagged));
         report.unsteady_seconds = seconds_since(unsteady_start);
     }
-    write_cross_flow_table(output, grid, provenance, t);
+    // Rank 0 writes; every rank learns whether it could.
+    std::string failure;
+    if (workers.writes_files()) {
+        try {
+            write_cross_flow_table(output, grid, provenance, t);
+        } catch (const InputError& e) {
+            failure = e.what();
+        }
+    }
+    if (!workers.all(failure.empty()))
+        throw InputError(failure.empty() ? output + ": rank 0 could not write the table" : failure);
 }
 
 } // namespace
@@ -197,7 +225,8 @@ void generate_into(const Propeller& propeller, const GridSpec& grid, const std::
 GenerateReport generate_cross_flow_table(const Propeller& propeller, const GridSpec& grid,
                                          const std::string& output,
                                          const TableProvenance& provenance,
-                                         const GenerateSettings& settings) {
+                                         const GenerateSettings& settings,
+                                         const TableWriter::Parallel* parallel) {
     const auto start = Clock::now();
     const int threads = settings.threads > 0
                             ? settings.threads
@@ -210,10 +239,11 @@ GenerateReport generate_cross_flow_table(const Propeller& propeller, const GridS
     const std::string identity = rt::sha256_hex(provenance.case_xml + '\n' + provenance.grid_xml +
                                                 '\n' + provenance.options_json + '\n' +
                                                 std::to_string(grid.max_points));
-    ProgressLog store(output + ".progress", identity, settings.resume);
+    const Workers workers(threads, parallel);
+    ProgressLog store(output + ".progress", identity, settings.resume, workers.writes_files());
     report.resumed_evaluations = static_cast<long>(store.records_read());
     try {
-        generate_into(propeller, grid, output, provenance, settings, threads, options, store,
+        generate_into(propeller, grid, output, provenance, settings, workers, options, store,
                       report);
     } catch (const InputError& e) {
         throw InputError(std::string(e.what()) + "; the model evaluations made so far are kept in " +

@@ -46,7 +46,8 @@ class Reader {
 
 } // namespace
 
-ProgressLog::ProgressLog(std::string path, const std::string& identity, bool resume)
+ProgressLog::ProgressLog(std::string path, const std::string& identity, bool resume,
+                         bool writable)
     : path_(std::move(path)) {
     if (path_.empty()) return; // in memory only
     const std::string header = header_of(identity);
@@ -94,6 +95,10 @@ ProgressLog::ProgressLog(std::string path, const std::string& identity, bool res
             whole_records_end = r.position();
         }
         if (keep && whole_records_end == 0) whole_records_end = header.size();
+    }
+    if (!writable) {
+        path_.clear(); // never written nor removed here
+        return;
     }
     if (keep) {
         // Appended to, after the last whole record (a record cut by the kill is dropped).

@@ -29,8 +29,9 @@ struct UnsteadyNode {
 class ProgressLog {
   public:
     // resume: read what a log at path holds for the same identity (else start afresh). An empty
-    // path keeps the evaluations in memory only.
-    ProgressLog(std::string path, const std::string& identity, bool resume);
+    // path keeps the evaluations in memory only; so does writable = false (the MPI ranks but the
+    // first read the log, and leave the writing to rank 0).
+    ProgressLog(std::string path, const std::string& identity, bool resume, bool writable = true);
     ProgressLog(const ProgressLog&) = delete;
     ProgressLog& operator=(const ProgressLog&) = delete;
     ~ProgressLog();

@@ -47,6 +47,7 @@ resume_v2)
   # and gives the datasets of an uninterrupted run.
   v2="$src/tests/data/cross_flow_resume.grid.xml"
   "$propload" generate --case "$thesis" --grid "$v2" -o full.h5 --threads 2 --quiet --error-points 200
+  rm -f killed.h5.progress
   cp full.h5 killed.h5
   "$propload" generate --case "$thesis" --grid "$v2" -o killed.h5 --threads 2 --quiet --error-points 200 &
   pid=$!
@@ -125,6 +126,7 @@ file_size_limit)
   # Format 2: the table file is written last; a limit hit there leaves no table, keeps the
   # progress log, and --resume without the limit finishes from it.
   v2="$src/tests/data/cross_flow_small.grid.xml"
+  rm -f limited2.h5 limited2.h5.progress
   set +e
   (ulimit -f 48; "$propload" generate --case "$thesis" --grid "$v2" -o limited2.h5 --quiet --error-points 0) >out.txt 2>&1; rc=$?
   set -e
@@ -190,6 +192,16 @@ mpi)
   "$propload" inspect ranks.h5 --check >/dev/null || fail "the MPI table is not valid"
   for d in /steady/coefficients /steady/status /unsteady/d_alpha /unsteady/d_beta /unsteady/status; do
     h5diff threads.h5 ranks.h5 "$d" || fail "$d differs between threads and 2 MPI ranks"
+  done
+  # Format 2, with the breakpoint placement: the ranks share every evaluation and place the same
+  # breakpoints as threads do.
+  v2="$src/tests/data/cross_flow_resume.grid.xml"
+  "$propload" generate --case "$thesis" --grid "$v2" -o threads2.h5 --threads 2 --quiet --error-points 100
+  mpirun -np 2 "$mpi_propload" generate --case "$thesis" --grid "$v2" -o ranks2.h5 --quiet --error-points 100
+  "$propload" inspect ranks2.h5 --check >/dev/null || fail "the MPI table of format 2 is not valid"
+  [[ ! -e ranks2.h5.progress ]] || fail "the MPI run left its progress log"
+  for d in /steady/J_axial /steady/pitch /steady/J_cross /steady/coefficients /steady/status /unsteady/d_alpha /unsteady/d_beta /unsteady/status; do
+    h5diff threads2.h5 ranks2.h5 "$d" || fail "format 2: $d differs between threads and 2 MPI ranks"
   done
   ;;
 h5py)
