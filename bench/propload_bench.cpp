@@ -283,6 +283,20 @@ int main(int argc, char** argv) {
                           .derivatives[0][2]
                           .real();
     });
+    // Both derivatives in one integration (#12's measure), and what each added frequency costs.
+    constexpr InflowAngle both[2] = {InflowAngle::alpha, InflowAngle::beta};
+    const double direct_unsteady_both = time_median(7, 1, [&] {
+        sink = sink + unsteady_derivatives(prop, inclined, both, one_freq, defaults)[0]
+                          .derivatives[0][2]
+                          .real();
+    });
+    const double seven_freq[7] = {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
+    const double direct_unsteady_both_7 = time_median(5, 1, [&] {
+        sink = sink + unsteady_derivatives(prop, inclined, both, seven_freq, defaults)[0]
+                          .derivatives[0][2]
+                          .real();
+    });
+    const double per_added_frequency = (direct_unsteady_both_7 - direct_unsteady_both) / 6.0;
     const long sections_inclined = prop.steady(inclined, defaults).counts.sections;
 
     // 6. Table error against direct evaluation at random points of the domain (of the table, or
@@ -376,7 +390,9 @@ int main(int argc, char** argv) {
             "\"table_points\": %zu, \"table_bytes\": %lld, "
             "\"batch_lookups_per_s\": %.4g, \"direct_steady_axial_us\": %.1f, "
             "\"direct_steady_inclined_us\": %.1f, "
-            "\"direct_unsteady_us\": %.1f, \"speedup_steady\": %.4g, \"table_rel_rms_error\": "
+            "\"direct_unsteady_us\": %.1f, \"direct_unsteady_both_us\": %.1f, "
+            "\"direct_unsteady_per_added_frequency_us\": %.1f, \"speedup_steady\": %.4g, "
+            "\"table_rel_rms_error\": "
             "%.4g, "
             "\"table_rel_max_error\": %.4g, \"table_rel_rms_error_stalled\": %.4g, "
             "\"attached_points\": %d, "
@@ -387,7 +403,8 @@ int main(int argc, char** argv) {
             steady_lookup * 1e9, steady_lookup_angles * 1e9, hinted * 1e9, unsteady_lookup * 1e9,
             unsteady_both * 1e9, v2 ? 2 : 1, attached_rms_worst, attached_max_worst, table_points,
             table_bytes, 1.0 / batch,
-            direct_axial * 1e6, direct_inclined * 1e6, direct_unsteady * 1e6, speedup,
+            direct_axial * 1e6, direct_inclined * 1e6, direct_unsteady * 1e6,
+            direct_unsteady_both * 1e6, per_added_frequency * 1e6, speedup,
             attached_rms_worst, attached_max_worst, stalled_rms_worst,
             attached_errors.n, stalled_errors.n, sections_inclined, generate_1, generate_2,
             cpu_model().c_str(), std::thread::hardware_concurrency(), table_path.c_str(),
@@ -407,6 +424,8 @@ int main(int argc, char** argv) {
         std::printf("direct steady, alpha 10 deg       %10.1f us (%ld section solves)\n",
                     direct_inclined * 1e6, sections_inclined);
         std::printf("direct unsteady, alpha 10 deg     %10.1f us\n", direct_unsteady * 1e6);
+        std::printf("  both derivatives, one frequency %10.1f us; each added frequency %.1f us\n",
+                    direct_unsteady_both * 1e6, per_added_frequency * 1e6);
         std::printf("speed-up (direct inclined/lookup) %10.3g\n", speedup);
         std::printf("table error vs direct, relative to each component's range (CFx CFy CFz CMx "
                     "CMy CMz):\n");

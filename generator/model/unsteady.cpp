@@ -73,12 +73,16 @@ class SectionLinearisation {
 
 } // namespace
 
-UnsteadyResult unsteady_derivatives(const Propeller& propeller, const OperatingPoint& op,
-                                    InflowAngle wrt, std::span<const double> frequencies,
-                                    const SteadyOptions& options) {
+std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
+                                                 const OperatingPoint& op,
+                                                 std::span<const InflowAngle> angles,
+                                                 std::span<const double> frequencies,
+                                                 const SteadyOptions& options) {
     UnsteadyResult result;
     result.frequencies.assign(frequencies.begin(), frequencies.end());
-    const std::size_t nf = frequencies.size();
+    const std::size_t nf = frequencies.size(), na = angles.size();
+    // The integrand: [angle][frequency][component], one set of nodes for all.
+    const std::size_t per_angle = load_component_count * nf;
     const auto& geometry = propeller.geometry();
     const double R = geometry.tip_radius_m;
     const double x_hub = geometry.hub_radius_m / R;
@@ -97,13 +101,15 @@ UnsteadyResult unsteady_derivatives(const Propeller& propeller, const OperatingP
     // pair gamma_c +- delta, or in axial flow every azimuth), summed.
     const auto derivatives_at = [&](const std::vector<SectionLinearisation>& per_frequency,
                                     std::initializer_list<double> azimuths) {
-        std::vector<Complex> values(load_component_count * nf);
+        std::vector<Complex> values(per_angle * na);
         for (const double gamma : azimuths) {
-            const auto d_inflow = inflow_derivative(op, wrt, gamma);
-            for (std::size_t f = 0; f < nf; ++f) {
-                const auto d = per_frequency[f].load_derivative(d_inflow, gamma);
-                for (std::size_t j = 0; j < load_component_count; ++j)
-                    values[f * load_component_count + j] += d[j];
+            for (std::size_t a = 0; a < na; ++a) {
+                const auto d_inflow = inflow_derivative(op, angles[a], gamma);
+                for (std::size_t f = 0; f < nf; ++f) {
+                    const auto d = per_frequency[f].load_derivative(d_inflow, gamma);
+                    for (std::size_t j = 0; j < load_component_count; ++j)
+                        values[a * per_angle + f * load_component_count + j] += d[j];
+                }
             }
         }
         return values;
@@ -141,13 +147,23 @@ UnsteadyResult unsteady_derivatives(const Propeller& propeller, const OperatingP
     };
     const auto total = integrate_over_radius(ring_integral, x_hub, options.integration, report);
     result.integration_converged = report.converged;
-    for (std::size_t f = 0; f < nf; ++f) {
-        LoadVector<Complex> d{};
-        std::copy(total.begin() + static_cast<long>(f * load_component_count),
-                  total.begin() + static_cast<long>((f + 1) * load_component_count), d.begin());
-        result.derivatives.push_back(d);
+    std::vector<UnsteadyResult> results(na, result);
+    for (std::size_t a = 0; a < na; ++a) {
+        for (std::size_t f = 0; f < nf; ++f) {
+            LoadVector<Complex> d{};
+            const auto first = total.begin() + static_cast<long>(a * per_angle + f * load_component_count);
+            std::copy(first, first + static_cast<long>(load_component_count), d.begin());
+            results[a].derivatives.push_back(d);
+        }
     }
-    return result;
+    return results;
+}
+
+UnsteadyResult unsteady_derivatives(const Propeller& propeller, const OperatingPoint& op,
+                                    InflowAngle wrt, std::span<const double> frequencies,
+                                    const SteadyOptions& options) {
+    const InflowAngle angles[1] = {wrt};
+    return std::move(unsteady_derivatives(propeller, op, angles, frequencies, options).front());
 }
 
 LoadVector<double> linear_approximation(const LoadVector<double>& steady,

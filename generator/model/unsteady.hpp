@@ -52,6 +52,16 @@ UnsteadyResult unsteady_derivatives(const Propeller& propeller, const OperatingP
                                     InflowAngle wrt, std::span<const double> frequencies,
                                     const SteadyOptions& options = {});
 
+// The derivatives with respect to several angles (alpha and beta, say) in one integration: one
+// set of nodes, one steady solution and one linearisation per section serve all of them, and the
+// tolerance applies to the largest of all. One result per angle, in order; the solve counts are
+// those of the whole integration.
+std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
+                                                 const OperatingPoint& op,
+                                                 std::span<const InflowAngle> angles,
+                                                 std::span<const double> frequencies,
+                                                 const SteadyOptions& options = {});
+
 // The linear approximation of eqs. 2.72-2.73: the coefficients at theta0 + delta from the steady
 // value and the quasi-steady (freq -> 0, real) derivative: C(theta0) + Re(dC/dtheta) delta.
 LoadVector<double> linear_approximation(const LoadVector<double>& steady,

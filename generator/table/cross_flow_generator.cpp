@@ -74,8 +74,9 @@ void fill_unsteady(const Propeller& propeller, const SteadyOptions& options, Cro
         [&](std::size_t k, double* out) {
             const auto [ja, p, jc] = missing[k];
             const OperatingPoint op = reference_operating_point(ja, p, jc);
-            const auto a = unsteady_derivatives(propeller, op, InflowAngle::alpha, t.freq, options);
-            const auto b = unsteady_derivatives(propeller, op, InflowAngle::beta, t.freq, options);
+            constexpr InflowAngle both[2] = {InflowAngle::alpha, InflowAngle::beta};
+            const auto derivatives = unsteady_derivatives(propeller, op, both, t.freq, options);
+            const auto &a = derivatives[0], &b = derivatives[1];
             for (std::size_t f = 0; f < nf; ++f) {
                 require_finite(all_finite(a.derivatives[f]) && all_finite(b.derivatives[f]), ja,
                                p, jc);

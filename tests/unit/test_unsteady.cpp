@@ -77,9 +77,13 @@ BOOST_AUTO_TEST_CASE(quasi_steady_limit_equals_finite_difference) {
     for (const auto& op :
          {OperatingPoint{0.8, pitch, 0.0, 0.0}, OperatingPoint{0.8, pitch, 10.0 * test::deg, 0.0},
           OperatingPoint{1.0, pitch, 5.0 * test::deg, 4.0 * test::deg}}) {
-        for (const auto wrt : {InflowAngle::alpha, InflowAngle::beta}) {
-            const double frequencies[] = {0.0, 1e-5};
+        const double frequencies[] = {0.0, 1e-5};
+        // Both angles in one integration, as the table generator computes them.
+        constexpr InflowAngle angles[2] = {InflowAngle::alpha, InflowAngle::beta};
+        const auto together = unsteady_derivatives(p, op, angles, frequencies, fixed_rule());
+        for (const auto wrt : angles) {
             const auto u = unsteady_derivatives(p, op, wrt, frequencies, fixed_rule());
+            const auto& shared = together[wrt == InflowAngle::alpha ? 0 : 1];
             const auto fd = central_difference(p, op, wrt, 1e-4);
             double largest = 0.0;
             for (const double v : fd)
@@ -93,6 +97,7 @@ BOOST_AUTO_TEST_CASE(quasi_steady_limit_equals_finite_difference) {
                                             << (wrt == InflowAngle::alpha ? "alpha" : "beta")
                                             << " component " << j) {
                     BOOST_TEST(std::abs(u.derivatives[0][j].real() - fd[j]) <= 1e-4 * scale);
+                    BOOST_TEST(std::abs(shared.derivatives[0][j].real() - fd[j]) <= 1e-4 * scale);
                     BOOST_TEST(u.derivatives[0][j].imag() == 0.0);
                     // freq -> 0: the imaginary part tends to zero with the frequency.
                     BOOST_TEST(std::abs(u.derivatives[1][j].imag()) <= 1e-3 * largest);
