@@ -7,7 +7,11 @@
 namespace propload {
 
 // Reduced frequency k >= 0. C(0) = 1 and C(k) -> 1/2 as k -> infinity are returned as limits.
+// Between k = 1e-8 and 1e4 from a table in ln k built once from theodorsen_from_hankel (within
+// 1e-9 of it).
 std::complex<double> theodorsen(double reduced_frequency);
+// C(k) from the Bessel functions of the first and second kind (the reference of the table).
+std::complex<double> theodorsen_from_hankel(double reduced_frequency);
 
 // i k / 2 + C(k) (eq. 2.74): apparent mass plus circulatory lift.
 inline std::complex<double> oscillating_normal_force_factor(double reduced_frequency) {

@@ -71,6 +71,17 @@ BOOST_AUTO_TEST_CASE(theodorsen_matches_exact_values) {
     }
 }
 
+BOOST_AUTO_TEST_CASE(tabulated_theodorsen_is_the_hankel_value) {
+    // Every decade of the table, at points between its nodes.
+    double worst = 0.0;
+    for (double lk = -8.0; lk <= 4.0; lk += 0.0137) {
+        const double k = std::pow(10.0, lk);
+        worst = std::max(worst, std::abs(theodorsen(k) - theodorsen_from_hankel(k)));
+    }
+    BOOST_TEST_MESSAGE("tabulated C(k): largest difference " << worst);
+    BOOST_TEST(worst < 1e-9);
+}
+
 BOOST_AUTO_TEST_CASE(quasi_steady_limit_equals_finite_difference) {
     const auto& p = test::bundled_case("navy5868-9");
     const double pitch = p.pitch_for_beta75(25.0 * test::deg);
