@@ -90,7 +90,7 @@ template <class Vec, class Magnitudes>
 double relative_change(const Vec& coarse, const Vec& fine, const Magnitudes& scale) {
     double change = 0.0;
     for (std::size_t j = 0; j < coarse.size(); ++j)
-        change = std::max(change, std::abs(fine[j] - coarse[j]) / scale[j]);
+        change = std::max(change, magnitude_of(fine[j] - coarse[j]) / scale[j]);
     return change;
 }
 
@@ -99,7 +99,7 @@ template <class Vec>
 double relative_change(const Vec& coarse, const Vec& fine, double scale) {
     double change = 0.0;
     for (std::size_t j = 0; j < coarse.size(); ++j)
-        change = std::max(change, std::abs(fine[j] - coarse[j]));
+        change = std::max(change, magnitude_of(fine[j] - coarse[j]));
     return change / scale;
 }
 
@@ -134,7 +134,7 @@ bool accepted(const Vec& coarse, const Vec& fine, double budget_fraction, const 
               double tolerance, double divisor) {
     for (std::size_t j = 0; j < coarse.size(); ++j) {
         const double allowed = tolerance * budget_fraction * l1[j];
-        if (std::abs(fine[j] - coarse[j]) / divisor > allowed) return false;
+        if (magnitude_of(fine[j] - coarse[j]) / divisor > allowed) return false;
     }
     return true;
 }
@@ -152,7 +152,7 @@ Vec simpson_refine(F& f, double a, double b, const Vec& fa, const Vec& fm, const
     if (accepted(whole, sum, h / length, l1, tolerance, 15.0)) return sum; // eq. 3.9
     if (depth >= max_depth) {
         for (std::size_t j = 0; j < sum.size(); ++j)
-            unresolved[j] += std::abs(sum[j] - whole[j]) / 15.0;
+            unresolved[j] += magnitude_of(sum[j] - whole[j]) / 15.0;
         return sum;
     }
     return simpson_refine(f, a, m, fa, fl, fm, left, length, l1, tolerance, depth + 1, unresolved) +

@@ -31,6 +31,16 @@ bool all_finite(const LoadVector<Scalar>& v) {
     return true;
 }
 
+// |v|: for a complex component the square root of its norm, not std::abs, which guards against
+// an overflow these bounded loads cannot reach by calling hypot (a tenth of an unsteady
+// evaluation's time, in the integrators' error estimates).
+inline double magnitude_of(double v) {
+    return std::abs(v);
+}
+inline double magnitude_of(const std::complex<double>& v) {
+    return std::sqrt(v.real() * v.real() + v.imag() * v.imag());
+}
+
 // Vector operations for the integrators, on fixed (std::array) and sized (std::vector) vectors
 // of real or complex components.
 template <class Scalar, std::size_t N>
@@ -49,7 +59,7 @@ template <class Scalar, std::size_t N>
 std::array<double, N> magnitude(const std::array<Scalar, N>& a) {
     std::array<double, N> m{};
     for (std::size_t j = 0; j < N; ++j)
-        m[j] = std::abs(a[j]);
+        m[j] = magnitude_of(a[j]);
     return m;
 }
 template <class Scalar, std::size_t N>
@@ -73,7 +83,7 @@ template <class Scalar>
 std::vector<double> magnitude(const std::vector<Scalar>& a) {
     std::vector<double> m(a.size());
     for (std::size_t j = 0; j < a.size(); ++j)
-        m[j] = std::abs(a[j]);
+        m[j] = magnitude_of(a[j]);
     return m;
 }
 template <class Scalar>

@@ -15,14 +15,24 @@ namespace {
 constexpr double pi = std::numbers::pi;
 using Complex = std::complex<double>;
 
-// d lambda_x / d theta and d lambda_t / d theta (appendices B and C, from eqs. 2.45-2.46).
-SectionInflow inflow_derivative(const OperatingPoint& op, InflowAngle wrt, double gamma) {
-    const double lambda = op.advance_ratio / pi;
-    const double ca = std::cos(op.alpha_rad), sa = std::sin(op.alpha_rad);
-    const double cb = std::cos(op.beta_rad), sb = std::sin(op.beta_rad);
-    if (wrt == InflowAngle::alpha) return {-lambda * cb * sa, -lambda * cb * ca * std::cos(gamma)};
-    return {-lambda * sb * ca, lambda * (cb * std::sin(gamma) + sb * sa * std::cos(gamma))};
-}
+// d lambda_x / d theta and d lambda_t / d theta (appendices B and C, from eqs. 2.45-2.46), with
+// the sines and cosines of the operating point's angles taken once.
+class InflowDerivative {
+  public:
+    explicit InflowDerivative(const OperatingPoint& op)
+        : lambda_(op.advance_ratio / pi), ca_(std::cos(op.alpha_rad)), sa_(std::sin(op.alpha_rad)),
+          cb_(std::cos(op.beta_rad)), sb_(std::sin(op.beta_rad)) {}
+
+    // At azimuth gamma, given by its sine and cosine.
+    SectionInflow operator()(InflowAngle wrt, double sin_gamma, double cos_gamma) const {
+        if (wrt == InflowAngle::alpha)
+            return {-lambda_ * cb_ * sa_, -lambda_ * cb_ * ca_ * cos_gamma};
+        return {-lambda_ * sb_ * ca_, lambda_ * (cb_ * sin_gamma + sb_ * sa_ * cos_gamma)};
+    }
+
+  private:
+    double lambda_, ca_, sa_, cb_, sb_;
+};
 
 // One solved section linearised at one frequency (eqs. 2.56-2.60, with cZ' times i k/2 + C(k),
 // eq. 2.74): the complex Jacobian and the inflow partials, computed once and applied to the
@@ -35,17 +45,18 @@ class SectionLinearisation {
         const double k =
             freq * g.chord_over_tip / (2.0 * std::sqrt(eq.lambda_p_sq)); // eq. 2.79, freq = f/n
         d_ = residual_partials(eq, g, oscillating_normal_force_factor(k)).d;
-        det_ = d_[0][0] * d_[1][1] - d_[0][1] * d_[1][0];
+        inverse_det_ = 1.0 / (d_[0][0] * d_[1][1] - d_[0][1] * d_[1][0]);
     }
 
-    // The six elemental load derivatives at azimuth gamma for the inflow derivative d_inflow.
-    LoadVector<Complex> load_derivative(SectionInflow d_inflow, double gamma) const {
+    // The six elemental load derivatives at azimuth gamma (its sine s and cosine c) for the inflow
+    // derivative d_inflow.
+    LoadVector<Complex> load_derivative(SectionInflow d_inflow, double s, double c) const {
         if (!loaded_) return {};
         const auto& d = d_;
         const Complex rhs1 = -(d[0][2] * d_inflow.axial + d[0][3] * d_inflow.tangential);
         const Complex rhs2 = -(d[1][2] * d_inflow.axial + d[1][3] * d_inflow.tangential);
-        const Complex d_lambda_a = (d[1][1] * rhs1 - d[0][1] * rhs2) / det_;
-        const Complex d_lambda_r = (d[0][0] * rhs2 - d[1][0] * rhs1) / det_;
+        const Complex d_lambda_a = (d[1][1] * rhs1 - d[0][1] * rhs2) * inverse_det_;
+        const Complex d_lambda_r = (d[0][0] * rhs2 - d[1][0] * rhs1) * inverse_det_;
         // eqs. 2.67-2.68 with |u|: d(4 x |u| lambda_a F / pi) and d(4 x^2 |u| lambda_r F / pi)
         const auto& eq = eq_;
         const Complex du = d_inflow.axial + d_lambda_a;
@@ -58,7 +69,6 @@ class SectionLinearisation {
             scale * (du * F * eq.lambda_a + eq.u * dF * eq.lambda_a + eq.u * F * d_lambda_a);
         const Complex dcq =
             scale * x_ * (du * F * eq.lambda_r + eq.u * dF * eq.lambda_r + eq.u * F * d_lambda_r);
-        const double s = std::sin(gamma), c = std::cos(gamma);
         return {dct,  dcq / x_ * s, -dcq / x_ * c,
                 -dcq, dct * x_ * s, -dct * x_ * c}; // eq. 2.69, axes of propeller.hpp
     }
@@ -68,7 +78,7 @@ class SectionLinearisation {
     SectionEquations eq_;
     bool loaded_;
     std::array<std::array<Complex, 4>, 2> d_{};
-    Complex det_{};
+    Complex inverse_det_{}; // of the 2x2 Jacobian (Cramer's rule)
 };
 
 } // namespace
@@ -90,6 +100,7 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
     IntegrationReport report;
 
     const double gamma_c = Propeller::cross_flow_azimuth(op);
+    const InflowDerivative inflow_derivative(op);
     const auto linearise = [&](const SectionGeometry& g, const SectionSolution& solution) {
         std::vector<SectionLinearisation> per_frequency;
         per_frequency.reserve(nf);
@@ -103,10 +114,11 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
                                     std::initializer_list<double> azimuths) {
         std::vector<Complex> values(per_angle * na);
         for (const double gamma : azimuths) {
+            const double s = std::sin(gamma), c = std::cos(gamma);
             for (std::size_t a = 0; a < na; ++a) {
-                const auto d_inflow = inflow_derivative(op, angles[a], gamma);
+                const auto d_inflow = inflow_derivative(angles[a], s, c);
                 for (std::size_t f = 0; f < nf; ++f) {
-                    const auto d = per_frequency[f].load_derivative(d_inflow, gamma);
+                    const auto d = per_frequency[f].load_derivative(d_inflow, s, c);
                     for (std::size_t j = 0; j < load_component_count; ++j)
                         values[a * per_angle + f * load_component_count + j] += d[j];
                 }
