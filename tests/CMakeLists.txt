@@ -138,6 +138,18 @@ macro(propload_hostile_table defect regex)
   set_tests_properties(hostile_table_${defect} PROPERTIES FIXTURES_REQUIRED runtime_table)
 endmacro()
 propload_hostile_table(schema_array "not a propload table")
+# ... and of a good table of format 2.
+macro(propload_hostile_table_v2 defect regex)
+  add_test(NAME hostile_table_${defect} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_tables.sh
+           $<TARGET_FILE:propload> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cross_flow_export.h5
+           ${CMAKE_CURRENT_BINARY_DIR}/hostile_tables ${defect} "${regex}")
+  set_tests_properties(hostile_table_${defect} PROPERTIES FIXTURES_REQUIRED cross_flow_export)
+endmacro()
+propload_hostile_table_v2(v2_without_frame "format version 2 without the root attribute 'frame'")
+propload_hostile_table_v2(v2_frame_foreign "format version 2 without the root attribute 'frame'")
+propload_hostile_table_v2(v2_steady_rank "/steady/coefficients is not 4-D")
+propload_hostile_table_v2(v2_missing_axis "missing dataset /steady/J_cross")
+propload_hostile_table_v2(v2_version_1_layout "missing dataset /axes/J")
 propload_hostile_table(schema_fixed_array "not a propload table")
 propload_hostile_table(version_array "unsupported table format version")
 propload_hostile_table(status_larger "/steady/status: size does not match its axes")

@@ -73,6 +73,18 @@ with h5py.File(out, "r+") as f:
         f.move("/unsteady/d_alpha", "/unsteady/d_alphb")
     elif defect == "missing_unsteady_group":
         f.move("/unsteady", "/unstebdy")
+    # Format 2 (a good table of format 2 given):
+    elif defect == "v2_without_frame":  # the root attribute that says what frame the values are in
+        del f.attrs["frame"]
+    elif defect == "v2_frame_foreign":
+        f.attrs.create("frame", "cross-flow along +y", dtype=vlen)
+    elif defect == "v2_steady_rank":  # a fourth axis in the steady table of format 2
+        data = f["/steady/coefficients"][...]
+        replace(f, "/steady/coefficients", data[:, :, :, np.newaxis, :], chunks=True)
+    elif defect == "v2_missing_axis":  # a damaged link name: an axis that can no longer be found
+        f.move("/steady/J_cross", "/steady/J_crosr")
+    elif defect == "v2_version_1_layout":  # version 1 claimed for a file of the version 2 layout
+        f.attrs.create("schema_version", 1, dtype=np.int32)
     elif defect not in ("heap_zero_object", "heap_object_too_large", "heap_free_space_too_large",
                         "short_axis_storage"):
         sys.exit("unknown defect " + defect)
