@@ -6,6 +6,7 @@
 #include "lookup_table.hpp"
 #include "output_file.hpp"
 #include "parallel_for.hpp"
+#include "workers.hpp"
 #include "table_format_v1.hpp"
 #ifdef PROPLOAD_WITH_MPI
 #include "mpi_context.hpp"
@@ -294,13 +295,24 @@ GenerateReport generate_table(const Propeller& propeller, const GridSpec& grid,
         const std::size_t ranks = static_cast<std::size_t>(parallel->size),
                           rank = static_cast<std::size_t>(parallel->rank);
         const std::size_t rounds = (todo.size() + ranks - 1) / ranks;
+        const Workers ranks_agree(1, parallel);
         for (std::size_t round = 0; round < rounds; ++round) {
             const std::size_t k = round * ranks + rank;
             long row = -1;
+            std::string failure;
             if (k < todo.size()) {
                 row = static_cast<long>(todo[k]);
-                compute_row(propeller, grid, todo[k], c, nb > 0, nf > 0, report, counts_lock);
+                try {
+                    compute_row(propeller, grid, todo[k], c, nb > 0, nf > 0, report, counts_lock);
+                } catch (const InputError& e) {
+                    failure = e.what();
+                }
             }
+            // Every rank learns of a failure before the collective write, which would otherwise
+            // wait for the failed rank forever.
+            if (!ranks_agree.all(failure.empty()))
+                throw InputError(failure.empty() ? "another MPI rank failed (its message is above)"
+                                                 : failure);
             write_row(row);
             if (rank == 0)
                 progress.update(static_cast<long>(std::min(todo.size(), (round + 1) * ranks)));
