@@ -8,8 +8,8 @@
 #include "model/stall.hpp"
 #include "model/unsteady.hpp"
 #include "propload/runtime.h"
-#include "table/grid_spec.hpp"
 #include "table/cross_flow_generator.hpp"
+#include "table/grid_spec.hpp"
 #include "table/table_generator.hpp"
 #include "thread_cpu_time.hpp"
 
@@ -121,8 +121,8 @@ std::array<double, 6> component_ranges(const propload_rt_table* t) {
                         high[k] = std::max(high[k], c[k]);
                     }
                     for (int pair = 0; pair < 2; ++pair)
-                        in_plane[pair] = std::max(in_plane[pair],
-                                                  std::hypot(c[3 * pair + 1], c[3 * pair + 2]));
+                        in_plane[pair] =
+                            std::max(in_plane[pair], std::hypot(c[3 * pair + 1], c[3 * pair + 2]));
                 }
     for (int k = 0; k < 6; ++k)
         range[k] = v2 && k % 3 != 0 ? 2.0 * in_plane[k / 3] : high[k] - low[k];
@@ -214,15 +214,19 @@ int main(int argc, char** argv) {
     });
     // 2. With the hint, along a smooth trajectory (1 kHz samples of a slow manoeuvre).
     std::vector<double> tp(lookups), tu(lookups), tv(lookups), tw(lookups);
-    const auto mid_of = [&](int axis) { return 0.5 * (axes.a[axis].front() + axes.a[axis].back()); };
+    const auto mid_of = [&](int axis) {
+        return 0.5 * (axes.a[axis].front() + axes.a[axis].back());
+    };
     const auto half_of = [&](int axis) {
         return 0.5 * (axes.a[axis].back() - axes.a[axis].front());
     };
     for (int k = 0; k < lookups; ++k) {
         const double s = k * 1e-3;
         const double j = mid_of(0) + 0.8 * half_of(0) * std::sin(0.05 * s);
-        const double a = v2 ? 0.5 * std::sin(0.7 * s) : mid_of(2) + 0.9 * half_of(2) * std::sin(0.7 * s);
-        const double b = v2 ? 0.3 * std::sin(0.3 * s) : mid_of(3) + 0.9 * half_of(3) * std::sin(0.3 * s);
+        const double a =
+            v2 ? 0.5 * std::sin(0.7 * s) : mid_of(2) + 0.9 * half_of(2) * std::sin(0.7 * s);
+        const double b =
+            v2 ? 0.3 * std::sin(0.3 * s) : mid_of(3) + 0.9 * half_of(3) * std::sin(0.3 * s);
         tp[k] = mid_of(1) + 0.5 * half_of(1) * std::sin(0.02 * s);
         tu[k] = nd * j * std::cos(b) * std::cos(a);
         tv[k] = nd * j * std::sin(b);
@@ -402,13 +406,11 @@ int main(int argc, char** argv) {
             "\"%s\", \"case\": \"%s\"}\n",
             steady_lookup * 1e9, steady_lookup_angles * 1e9, hinted * 1e9, unsteady_lookup * 1e9,
             unsteady_both * 1e9, v2 ? 2 : 1, attached_rms_worst, attached_max_worst, table_points,
-            table_bytes, 1.0 / batch,
-            direct_axial * 1e6, direct_inclined * 1e6, direct_unsteady * 1e6,
-            direct_unsteady_both * 1e6, per_added_frequency * 1e6, speedup,
-            attached_rms_worst, attached_max_worst, stalled_rms_worst,
-            attached_errors.n, stalled_errors.n, sections_inclined, generate_1, generate_2,
-            cpu_model().c_str(), std::thread::hardware_concurrency(), table_path.c_str(),
-            case_path.c_str());
+            table_bytes, 1.0 / batch, direct_axial * 1e6, direct_inclined * 1e6,
+            direct_unsteady * 1e6, direct_unsteady_both * 1e6, per_added_frequency * 1e6, speedup,
+            attached_rms_worst, attached_max_worst, stalled_rms_worst, attached_errors.n,
+            stalled_errors.n, sections_inclined, generate_1, generate_2, cpu_model().c_str(),
+            std::thread::hardware_concurrency(), table_path.c_str(), case_path.c_str());
     } else {
         std::printf("machine: %s, %u cores\ntable: %s\n", cpu_model().c_str(),
                     std::thread::hardware_concurrency(), table_path.c_str());

@@ -11,11 +11,11 @@
 #include "point_options.hpp"
 #include "propload/runtime.h"
 #include "provenance.hpp"
-#include "table_probe.hpp"
 #include "rt_binary.hpp"
 #include "sha256.hpp"
 #include "table_file.hpp"
 #include "table_limits.hpp"
+#include "table_probe.hpp"
 #include "value_range.hpp"
 #ifdef PROPLOAD_WITH_MPI
 #include "../table/mpi_context.hpp"
@@ -80,7 +80,8 @@ void print_cross_flow_report(const std::string& output, const GridSpec& grid,
         std::fprintf(stderr, "  %ld model evaluations taken from %s.progress (--resume)\n",
                      r.resumed_evaluations, output.c_str());
     if (grid.target_error > 0.0)
-        std::fprintf(stderr, "  breakpoints placed for a target error of %g: %ld model evaluations%s\n",
+        std::fprintf(stderr,
+                     "  breakpoints placed for a target error of %g: %ld model evaluations%s\n",
                      grid.target_error, r.placement_evaluations,
                      r.budget_reached ? " (stopped at maxPoints: the target may be missed)" : "");
     if (!grid.steady) return;
@@ -287,7 +288,8 @@ int run_inspect(int argc, char** argv) {
                             "", regime == 0 ? "attached" : "stalled", d.achieved_samples[regime],
                             d.target_error);
                 for (const auto* kind : {&d.achieved_rms[regime], &d.achieved_max[regime]}) {
-                    std::printf("  %-22s   %s", "", kind == &d.achieved_rms[regime] ? "rms" : "max");
+                    std::printf("  %-22s   %s", "",
+                                kind == &d.achieved_rms[regime] ? "rms" : "max");
                     for (const double v : *kind)
                         std::printf(" %.2e", v);
                     std::printf("\n");

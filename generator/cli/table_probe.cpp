@@ -63,12 +63,12 @@ void probe_table_file(const std::string& path) {
         throw InputError(path + ": reading the file failed in HDF5 (exit status " +
                          std::to_string(WEXITSTATUS(status)) + "): damaged or crafted; refused");
     const int signal = WTERMSIG(status);
-    throw InputError(path + (signal == SIGALRM
-                                 ? ": HDF5 did not finish reading the file within " +
-                                       std::to_string(probe_seconds) + " s (damaged or crafted)"
-                                 : ": HDF5 crashed reading the file (" +
-                                       std::string(strsignal(signal)) +
-                                       "): damaged or crafted; refused"));
+    throw InputError(path +
+                     (signal == SIGALRM
+                          ? ": HDF5 did not finish reading the file within " +
+                                std::to_string(probe_seconds) + " s (damaged or crafted)"
+                          : ": HDF5 crashed reading the file (" + std::string(strsignal(signal)) +
+                                "): damaged or crafted; refused"));
 }
 
 } // namespace propload

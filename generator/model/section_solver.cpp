@@ -119,7 +119,8 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     }
     const double phi0 = std::atan2(inflow.axial, inflow.tangential);
     // Inflows are bounded (J <= 20): no overflow for std::hypot to guard against, at its cost.
-    const double speed = std::sqrt(inflow.axial * inflow.axial + inflow.tangential * inflow.tangential);
+    const double speed =
+        std::sqrt(inflow.axial * inflow.axial + inflow.tangential * inflow.tangential);
     double previous[2] = {residual(phi0).residual, 0.0};
     previous[1] = previous[0];
     // sin and cos at the scan points, stepped by rotation through +-scan_step (the residual's

@@ -163,7 +163,8 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
     for (std::size_t a = 0; a < na; ++a) {
         for (std::size_t f = 0; f < nf; ++f) {
             LoadVector<Complex> d{};
-            const auto first = total.begin() + static_cast<long>(a * per_angle + f * load_component_count);
+            const auto first =
+                total.begin() + static_cast<long>(a * per_angle + f * load_component_count);
             std::copy(first, first + static_cast<long>(load_component_count), d.begin());
             results[a].derivatives.push_back(d);
         }

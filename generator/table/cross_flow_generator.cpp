@@ -78,8 +78,8 @@ void fill_unsteady(const Propeller& propeller, const SteadyOptions& options, Cro
             const auto derivatives = unsteady_derivatives(propeller, op, both, t.freq, options);
             const auto &a = derivatives[0], &b = derivatives[1];
             for (std::size_t f = 0; f < nf; ++f) {
-                require_finite(all_finite(a.derivatives[f]) && all_finite(b.derivatives[f]), ja,
-                               p, jc);
+                require_finite(all_finite(a.derivatives[f]) && all_finite(b.derivatives[f]), ja, p,
+                               jc);
                 for (std::size_t c = 0; c < 6; ++c) {
                     const std::size_t at = 2 * (6 * f + c);
                     out[at] = a.derivatives[f][c].real();
@@ -237,9 +237,9 @@ GenerateReport generate_cross_flow_table(const Propeller& propeller, const GridS
     options.phase_lag = grid.phase_lag;
     GenerateReport report;
     // Every model evaluation goes to OUT.progress as it is made: --resume takes them back.
-    const std::string identity = rt::sha256_hex(provenance.case_xml + '\n' + provenance.grid_xml +
-                                                '\n' + provenance.options_json + '\n' +
-                                                std::to_string(grid.max_points));
+    const std::string identity =
+        rt::sha256_hex(provenance.case_xml + '\n' + provenance.grid_xml + '\n' +
+                       provenance.options_json + '\n' + std::to_string(grid.max_points));
     const Workers workers(threads, parallel);
     ProgressLog store(output + ".progress", identity, settings.resume, workers.writes_files());
     report.resumed_evaluations = static_cast<long>(store.records_read());
@@ -247,8 +247,9 @@ GenerateReport generate_cross_flow_table(const Propeller& propeller, const GridS
         generate_into(propeller, grid, output, provenance, settings, workers, options, store,
                       report);
     } catch (const InputError& e) {
-        throw InputError(std::string(e.what()) + "; the model evaluations made so far are kept in " +
-                         output + ".progress: rerun with --resume");
+        throw InputError(std::string(e.what()) +
+                         "; the model evaluations made so far are kept in " + output +
+                         ".progress: rerun with --resume");
     }
     store.remove();
     report.seconds = seconds_since(start);

@@ -33,8 +33,8 @@ std::array<double, 6> component_ranges(const std::vector<double>& values) {
             high[c] = std::max(high[c], values[p + c]);
         }
         for (std::size_t pair = 0; pair < 2; ++pair)
-            in_plane[pair] = std::max(in_plane[pair],
-                                      std::hypot(values[p + 3 * pair + 1], values[p + 3 * pair + 2]));
+            in_plane[pair] = std::max(
+                in_plane[pair], std::hypot(values[p + 3 * pair + 1], values[p + 3 * pair + 2]));
     }
     for (std::size_t pair = 0; pair < 2; ++pair) {
         range[3 * pair] = std::max(high[3 * pair] - low[3 * pair], 0.0);

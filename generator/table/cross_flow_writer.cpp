@@ -59,7 +59,8 @@ void write_dataset(hid_t group, const char* name, hid_t file_type, hid_t memory_
     check(H5Pset_fletcher32(dcpl.get()), "Fletcher32 filter");
     Id d(H5Dcreate2(group, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
          H5Dclose);
-    if (!d) throw InputError(std::string("HDF5: creating ") + name + " failed" + hdf5::system_reason());
+    if (!d)
+        throw InputError(std::string("HDF5: creating ") + name + " failed" + hdf5::system_reason());
     check(H5Dwrite(d.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
           std::string("writing ") + name);
     for (std::size_t a = 0; a < scales.size(); ++a)
@@ -71,8 +72,8 @@ void write_dataset(hid_t group, const char* name, hid_t file_type, hid_t memory_
 
 void write_achieved_error(hid_t file, const CrossFlowTables& t) {
     Id d(H5Dopen2(file, v1::steady_coefficients, H5P_DEFAULT), H5Dclose);
-    hdf5::write_number_attribute(d.get(), v2::attr_target_error, H5T_NATIVE_DOUBLE,
-                                 &t.target_error, 1);
+    hdf5::write_number_attribute(d.get(), v2::attr_target_error, H5T_NATIVE_DOUBLE, &t.target_error,
+                                 1);
     hdf5::write_number_attribute(d.get(), v2::attr_component_range, H5T_NATIVE_DOUBLE,
                                  t.component_range.data(), 6);
     for (int regime = 0; regime < 2; ++regime) {
@@ -99,11 +100,16 @@ void write_file(const std::string& path, const GridSpec& grid, const TableProven
     hdf5::write_string_attribute(f, v1::attr_file_digest, v1::file_digest_kind);
     hdf5::write_string_attribute(f, v2::attr_frame, v2::frame_name);
     const std::pair<const char*, const std::string*> strings[] = {
-        {"program_version", &p.program_version}, {"creation_time", &p.creation_time},
-        {"case_name", &p.case_name},             {"case_file", &p.case_path},
-        {"case_xml", &p.case_xml},               {"case_sha256", &p.case_sha256},
-        {"grid_file", &p.grid_path},             {"grid_xml", &p.grid_xml},
-        {"grid_sha256", &p.grid_sha256},         {v1::attr_options, &p.options_json}};
+        {"program_version", &p.program_version},
+        {"creation_time", &p.creation_time},
+        {"case_name", &p.case_name},
+        {"case_file", &p.case_path},
+        {"case_xml", &p.case_xml},
+        {"case_sha256", &p.case_sha256},
+        {"grid_file", &p.grid_path},
+        {"grid_xml", &p.grid_xml},
+        {"grid_sha256", &p.grid_sha256},
+        {v1::attr_options, &p.options_json}};
     for (const auto& [name, value] : strings)
         hdf5::write_string_attribute(f, name, *value);
     hdf5::write_number_attribute(f, "blade_angle_075R_at_zero_pitch", H5T_NATIVE_DOUBLE,

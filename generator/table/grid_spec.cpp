@@ -176,13 +176,11 @@ GridSpec read_grid_spec(const std::string& path) {
         }
     }
 
-    std::map<std::string, std::vector<double>*> axes{{"J", &spec.advance_ratio},
-                                                     {"pitch_deg", &spec.pitch_rad},
-                                                     {"alpha_deg", &spec.alpha_rad},
-                                                     {"beta_deg", &spec.beta_rad},
-                                                     {"freq", &spec.freq},
-                                                     {"J_axial", &spec.j_axial},
-                                                     {"J_cross", &spec.j_cross}};
+    std::map<std::string, std::vector<double>*> axes{
+        {"J", &spec.advance_ratio},     {"pitch_deg", &spec.pitch_rad},
+        {"alpha_deg", &spec.alpha_rad}, {"beta_deg", &spec.beta_rad},
+        {"freq", &spec.freq},           {"J_axial", &spec.j_axial},
+        {"J_cross", &spec.j_cross}};
     for (const xmlNode* node : doc.children(doc.root())) {
         const std::string kind = XmlDocument::name_of(node);
         if (kind == "Options") continue;

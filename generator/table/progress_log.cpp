@@ -46,8 +46,7 @@ class Reader {
 
 } // namespace
 
-ProgressLog::ProgressLog(std::string path, const std::string& identity, bool resume,
-                         bool writable)
+ProgressLog::ProgressLog(std::string path, const std::string& identity, bool resume, bool writable)
     : path_(std::move(path)) {
     if (path_.empty()) return; // in memory only
     const std::string header = header_of(identity);
@@ -108,7 +107,8 @@ ProgressLog::ProgressLog(std::string path, const std::string& identity, bool res
     } else {
         file_ = std::fopen(path_.c_str(), "wb");
     }
-    if (!file_) throw InputError(path_ + ": cannot write the progress log: " + std::strerror(errno));
+    if (!file_)
+        throw InputError(path_ + ": cannot write the progress log: " + std::strerror(errno));
     if (!keep) write(std::vector<unsigned char>(header.begin(), header.end()));
 }
 

@@ -6,8 +6,8 @@
 #include "lookup_table.hpp"
 #include "output_file.hpp"
 #include "parallel_for.hpp"
-#include "workers.hpp"
 #include "table_format_v1.hpp"
+#include "workers.hpp"
 #ifdef PROPLOAD_WITH_MPI
 #include "mpi_context.hpp"
 #endif

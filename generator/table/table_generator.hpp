@@ -14,8 +14,8 @@ namespace propload {
 struct GenerateSettings {
     int threads = 0; // 0: all cores
     bool resume = false;
-    bool progress = true; // on a terminal: points done of total, rate, ETA
-    int error_samples = 64;          // version 1: cell centres of the error estimate
+    bool progress = true;             // on a terminal: points done of total, rate, ETA
+    int error_samples = 64;           // version 1: cell centres of the error estimate
     int achieved_error_points = 2000; // version 2: random points of the achieved error
 };
 

@@ -1,9 +1,9 @@
 // The C ABI of the runtime. Every entry point catches everything: no exception crosses it.
 #include "../include/propload/runtime.h"
 #include "flag_text.hpp"
+#include "interpolation_kernel.hpp"
 #include "rt_binary.hpp"
 #include "table_file.hpp"
-#include "interpolation_kernel.hpp"
 #include "wind_frame.hpp"
 
 #include <cmath>
@@ -47,11 +47,12 @@ bool cross_flow(const propload_rt_table* t) {
 // A version 2 steady lookup: the reference frame's loads at (J_axial, pitch, J_cross), turned to
 // the wind's direction.
 inline unsigned cross_flow_steady(const propload_rt_table* t, const LookupTable& table,
-                                  unsigned* hints,
-                           double pitch, const propload::rt::WindDirection& wind, double coeff[6]) {
+                                  unsigned* hints, double pitch,
+                                  const propload::rt::WindDirection& wind, double coeff[6]) {
     const double x[3] = {wind.j_axial, pitch, wind.j_cross};
     double reference[6];
-    const unsigned flags = propload::rt::interpolate<3, 6>(table, x, reference, t->extrapolate, hints);
+    const unsigned flags =
+        propload::rt::interpolate<3, 6>(table, x, reference, t->extrapolate, hints);
     propload::rt::rotate_from_reference(reference, wind, coeff);
     return flags;
 }
@@ -129,8 +130,8 @@ unsigned unsteady_lookup(const propload_rt_table* t, double J, double pitch, dou
     for (int k = 0; k < 2; ++k) {
         if (!(d_alpha && weight[0][k] != 0.0) && !(d_beta && weight[1][k] != 0.0)) continue;
         double reference[12];
-        flags |= propload::rt::interpolate<4, 12>(*tables[k], x, reference, t->extrapolate,
-                                                  nullptr);
+        flags |=
+            propload::rt::interpolate<4, 12>(*tables[k], x, reference, t->extrapolate, nullptr);
         for (std::size_t part = 0; part < 2; ++part) // re, then im
             propload::rt::rotate_from_reference(reference + part, chain.wind, rotated[k] + part, 2);
     }
@@ -268,9 +269,9 @@ unsigned propload_rt_unsteady(const propload_rt_table* t, int wrt, double J, dou
     }
     double derivative[12];
     const bool of_alpha = wrt == PROPLOAD_RT_WRT_ALPHA;
-    const unsigned flags = unsteady_lookup(t, J, pitch, alpha, 0.0, freq,
-                                           of_alpha ? derivative : nullptr,
-                                           of_alpha ? nullptr : derivative);
+    const unsigned flags =
+        unsteady_lookup(t, J, pitch, alpha, 0.0, freq, of_alpha ? derivative : nullptr,
+                        of_alpha ? nullptr : derivative);
     copy_split(derivative, re, im);
     return flags;
 }

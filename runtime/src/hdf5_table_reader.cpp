@@ -1,7 +1,7 @@
-// HDF5 table formats version 1 and 2 into the runtime's tables (HDF5's C API only). Refuses foreign,
-// truncated, incomplete or corrupted files (Fletcher32 checksums are verified on read), and
-// layouts the writer never makes: other element types, external or virtual storage, shapes
-// that disagree with the axes, datasets missing that the options say the file holds.
+// HDF5 table formats version 1 and 2 into the runtime's tables (HDF5's C API only). Refuses
+// foreign, truncated, incomplete or corrupted files (Fletcher32 checksums are verified on read),
+// and layouts the writer never makes: other element types, external or virtual storage, shapes that
+// disagree with the axes, datasets missing that the options say the file holds.
 #include "hdf5_attributes.hpp"
 #include "hdf5_global_heap.hpp"
 #include "hdf5_storage.hpp"
@@ -222,9 +222,9 @@ std::string load_hdf5_table(const std::string& path, TableSet& set, bool digest_
                                             cross_flow ? names[3] : names[4]};
         for (int k = 0; k < 2; ++k) {
             LookupTable t;
-            if (auto p = read_table(file.id, datasets[k], v1::unsteady_status,
-                                    cross_flow ? v1::unsteady_group : v1::axes_group, axes, true,
-                                    t);
+            if (auto p =
+                    read_table(file.id, datasets[k], v1::unsteady_status,
+                               cross_flow ? v1::unsteady_group : v1::axes_group, axes, true, t);
                 !p.empty())
                 return p;
             result.tables[1 + k] = std::move(t);

@@ -17,7 +17,8 @@ using propload::rt::GridAxis;
 
 propload_rt_table* open_table(bool uniform, unsigned options, bool cross_flow) {
     propload::rt::TableSet set;
-    set.frame = cross_flow ? propload::rt::TableFrame::cross_flow : propload::rt::TableFrame::angles;
+    set.frame =
+        cross_flow ? propload::rt::TableFrame::cross_flow : propload::rt::TableFrame::angles;
     for (unsigned k = 0; k < propload::rt::table_kind_count; ++k) {
         propload::rt::LookupTable t;
         t.dimensions = cross_flow && k == 0 ? 3 : 4;
@@ -54,11 +55,14 @@ void check(const double* v, std::size_t n, unsigned flags, bool clamped, double 
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static propload_rt_table* tables[8] = {
-        open_table(true, PROPLOAD_RT_CLAMP, false),       open_table(false, PROPLOAD_RT_CLAMP, false),
-        open_table(true, PROPLOAD_RT_EXTRAPOLATE, false), open_table(false, PROPLOAD_RT_EXTRAPOLATE, false),
-        open_table(true, PROPLOAD_RT_CLAMP, true),        open_table(false, PROPLOAD_RT_CLAMP, true),
-        open_table(true, PROPLOAD_RT_EXTRAPOLATE, true),  open_table(false, PROPLOAD_RT_EXTRAPOLATE, true)};
+    static propload_rt_table* tables[8] = {open_table(true, PROPLOAD_RT_CLAMP, false),
+                                           open_table(false, PROPLOAD_RT_CLAMP, false),
+                                           open_table(true, PROPLOAD_RT_EXTRAPOLATE, false),
+                                           open_table(false, PROPLOAD_RT_EXTRAPOLATE, false),
+                                           open_table(true, PROPLOAD_RT_CLAMP, true),
+                                           open_table(false, PROPLOAD_RT_CLAMP, true),
+                                           open_table(true, PROPLOAD_RT_EXTRAPOLATE, true),
+                                           open_table(false, PROPLOAD_RT_EXTRAPOLATE, true)};
     propload_rt_hint hint{};
     if (size >= sizeof hint) std::memcpy(&hint, data, sizeof hint); // any hint, even nonsense
     for (std::size_t offset = 0; offset + 4 * sizeof(double) <= size;

@@ -88,15 +88,14 @@ BOOST_AUTO_TEST_CASE(lookup_at_nodes_in_any_direction_is_the_direct_model) {
                 BOOST_TEST(propload_rt_steady(t, d.J, d.pitch, d.alpha, d.beta, by_angles) == 0u);
                 // The same point from the velocity through the air in body axes, n D = 50.
                 const double V = 50.0 * d.J, cb = std::cos(d.beta);
-                BOOST_TEST(propload_rt_steady_velocity(t, pitch, V * cb * std::cos(d.alpha),
-                                                       V * std::sin(d.beta),
-                                                       V * cb * std::sin(d.alpha), 25.0, 2.0,
-                                                       by_velocity) == 0u);
+                BOOST_TEST(propload_rt_steady_velocity(
+                               t, pitch, V * cb * std::cos(d.alpha), V * std::sin(d.beta),
+                               V * cb * std::sin(d.alpha), 25.0, 2.0, by_velocity) == 0u);
                 for (int j = 0; j < 6; ++j) {
                     BOOST_TEST(std::abs(by_angles[j] - direct[j]) < 2e-4 * largest(direct),
                                "component " << j << " at J " << d.J << " alpha " << d.alpha
-                                            << " beta " << d.beta << ": " << by_angles[j]
-                                            << " vs " << direct[j]);
+                                            << " beta " << d.beta << ": " << by_angles[j] << " vs "
+                                            << direct[j]);
                     BOOST_TEST(std::abs(by_velocity[j] - by_angles[j]) < 1e-12 * largest(direct));
                 }
             }
@@ -122,17 +121,16 @@ BOOST_AUTO_TEST_CASE(unsteady_derivatives_at_any_alpha_and_beta_are_the_direct_m
         BOOST_TEST(propload_rt_unsteady_derivatives(t, d.J, d.pitch, d.alpha, d.beta, 1.0, ar, ai,
                                                     br, bi) == 0u);
         for (const auto wrt : {InflowAngle::alpha, InflowAngle::beta}) {
-            const auto direct = unsteady_derivatives(prop, {d.J, d.pitch, d.alpha, d.beta}, wrt,
-                                                     freq, options)
-                                    .derivatives[0];
+            const auto direct =
+                unsteady_derivatives(prop, {d.J, d.pitch, d.alpha, d.beta}, wrt, freq, options)
+                    .derivatives[0];
             double scale = 0.0;
             for (const auto& v : direct)
                 scale = std::max(scale, std::abs(v));
             const double* re = wrt == InflowAngle::alpha ? ar : br;
             const double* im = wrt == InflowAngle::alpha ? ai : bi;
             for (int j = 0; j < 6; ++j) {
-                BOOST_TEST(std::abs(std::complex<double>(re[j], im[j]) - direct[j]) <
-                               1e-2 * scale,
+                BOOST_TEST(std::abs(std::complex<double>(re[j], im[j]) - direct[j]) < 1e-2 * scale,
                            "d/d" << (wrt == InflowAngle::alpha ? "alpha" : "beta") << " component "
                                  << j << " at alpha " << d.alpha << " beta " << d.beta << ": ("
                                  << re[j] << ", " << im[j] << ") vs " << direct[j]);
