@@ -21,6 +21,20 @@ namespace {
 
 constexpr unsigned probe_seconds = 30;
 
+// AddressSanitizer reserves terabytes of address space for its shadow memory: under it the child
+// gets no address-space limit (it would die on its first mmap).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool limit_address_space = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool limit_address_space = false;
+#else
+constexpr bool limit_address_space = true;
+#endif
+#else
+constexpr bool limit_address_space = true;
+#endif
+
 bool is_hdf5(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     char head[8] = {};
@@ -43,9 +57,11 @@ void probe_table_file(const std::string& path) {
     if (child < 0) return; // no process to spare: read in this one
     if (child == 0) {
         alarm(probe_seconds);
-        const rlim_t four_gib = rlim_t{4} << 30;
-        const rlimit memory{four_gib, four_gib};
-        setrlimit(RLIMIT_AS, &memory);
+        if (limit_address_space) {
+            const rlim_t four_gib = rlim_t{4} << 30;
+            const rlimit memory{four_gib, four_gib};
+            setrlimit(RLIMIT_AS, &memory);
+        }
         std::freopen("/dev/null", "w", stderr);
         try {
             rt::TableSet set;
