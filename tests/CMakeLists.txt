@@ -61,6 +61,9 @@ set_tests_properties(cli_export_jsbsim_format_2 PROPERTIES FIXTURES_REQUIRED cro
 propload_cli(hdf5_crash_inspect 2 "hdf5_crash_no_digest.h5: " inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/hdf5_crash_no_digest.h5 --check)
 propload_cli(hdf5_crash_lookup 2 "hdf5_crash_no_digest.h5: " lookup --table ${CMAKE_CURRENT_SOURCE_DIR}/data/hdf5_crash_no_digest.h5 --case ${PROJECT_SOURCE_DIR}/cases/thesis_listing31/case.xml --J 1 --pitch-deg 30)
 propload_cli(hdf5_crash_export 2 "hdf5_crash_no_digest.h5: " export ${CMAKE_CURRENT_SOURCE_DIR}/data/hdf5_crash_no_digest.h5 ${CMAKE_CURRENT_BINARY_DIR}/never.bin)
+# ... and the same file with a digest that matches (a hostile writer gives it one).
+propload_cli(hdf5_crash_valid_digest_inspect 2 "hdf5_crash_valid_digest.h5: " inspect ${CMAKE_CURRENT_SOURCE_DIR}/data/hdf5_crash_valid_digest.h5 --check)
+propload_cli(hdf5_crash_valid_digest_lookup 2 "hdf5_crash_valid_digest.h5: " lookup --table ${CMAKE_CURRENT_SOURCE_DIR}/data/hdf5_crash_valid_digest.h5 --case ${PROJECT_SOURCE_DIR}/cases/thesis_listing31/case.xml --J 1 --pitch-deg 30)
 
 # Every bundled case file is valid against the schema.
 file(GLOB case_files ${PROJECT_SOURCE_DIR}/cases/*/case.xml)

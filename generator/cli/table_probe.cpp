@@ -2,7 +2,6 @@
 
 #include "../io/input_error.hpp"
 #include "../table/table_inspector.hpp"
-#include "file_digest.hpp"
 #include "table_file.hpp"
 
 #include <cerrno>
@@ -51,7 +50,7 @@ bool is_hdf5(const std::string& path) {
 } // namespace
 
 void probe_table_file(const std::string& path) {
-    if (!is_hdf5(path) || rt::check_file_digest(path) == rt::FileDigest::matches) return;
+    if (!is_hdf5(path)) return;
     std::fflush(nullptr);
     const pid_t child = fork();
     if (child < 0) return; // no process to spare: read in this one
