@@ -111,7 +111,11 @@ bool sign_change(double a, double b) {
 SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet::AtRadius& airfoil,
                               SectionInflow inflow) {
     const PhiResidual residual(geometry, airfoil, inflow);
-    const bool no_flow = inflow.axial == 0.0 && inflow.tangential == 0.0;
+    // No flow, or so little that every root would be trivial (lambda_p^2 below the tolerance of
+    // eq. 3.2 needs an inflow as small): where the retreating blade of a disk edgewise to the flow
+    // moves with the cross-flow, x = lambda.
+    const bool no_flow = inflow.axial * inflow.axial + inflow.tangential * inflow.tangential <=
+                         trivial_tolerance;
     if (no_flow || geometry.tip_loss_exponent_scale <= 0.0) {
         return {
             evaluate_section_equations(geometry, airfoil, inflow, -inflow.axial, inflow.tangential),

@@ -28,7 +28,7 @@ namespace propload {
 enum class SectionStatus {
     newton,   // Newton on R(phi) converged inside the bracket, no bisection step
     fallback, // bisection steps were needed inside the bracket
-    no_flow,  // lambda_x = lambda_t = 0 or the tip (F = 0): zero loading by definition
+    no_flow,  // lambda_x^2 + lambda_t^2 <= 1e-12, or the tip (F = 0): zero loading by definition
     failed,   // no valid solution exists on the whole circle of phi
 };
 

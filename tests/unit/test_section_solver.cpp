@@ -102,3 +102,21 @@ BOOST_AUTO_TEST_CASE(solution_satisfies_equations_and_rule) {
     BOOST_TEST_MESSAGE(checked << " sections checked, " << multiple << " with several solutions");
     BOOST_TEST(checked > 500);
 }
+
+// A disk edgewise to the flow (theta = 90 deg) at lambda = x: the retreating blade's section at
+// that radius moves with the cross-flow and sees (almost) no flow; every root of its equations is
+// trivial, and the section carries no load (it was reported failed, and flagged whole tables).
+BOOST_AUTO_TEST_CASE(a_section_moving_with_the_cross_flow_has_no_flow) {
+    const Propeller& p = test::bundled_case("nr640_3blade");
+    const double x = 0.4775, J = pi * x; // lambda = J / pi = x
+    const OperatingPoint edgewise{J, 0.0, 0.5 * pi, 0.0};
+    const auto in = Propeller::inflow(edgewise, x, 0.0); // gamma = 0 is the retreating side here
+    BOOST_TEST(std::abs(in.tangential) < 1e-6);
+    const auto solution = solve_section(p.section_geometry(x, 0.0), p.airfoil_at(x), in);
+    BOOST_TEST(static_cast<int>(solution.status) == static_cast<int>(SectionStatus::no_flow));
+    // And the whole disk at the operating points that had failed sections converges.
+    SteadyOptions options;
+    options.integration.tolerance = 1e-4;
+    BOOST_TEST(p.steady({1.5, 0.0, 0.5 * pi, 0.0}, options).converged());
+    BOOST_TEST(test::bundled_case("beaver").steady({3.0, 0.0, 0.5 * pi, 0.0}, options).converged());
+}
