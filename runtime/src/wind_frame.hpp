@@ -5,8 +5,10 @@
 // components about x. A version 2 table holds them in its reference frame, where the cross-flow
 // wind runs along +z (alpha = theta, beta = 0); these functions take a query there and bring
 // the result back. Inline: the hot path of every lookup. No trigonometry on the velocity path.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace propload::rt {
 
@@ -23,10 +25,20 @@ inline WindDirection wind_of_velocity(double u, double v, double w, double inver
     d.j_axial = u * inverse_nd;
     const double vy = v * inverse_nd, vz = w * inverse_nd;
     d.j_cross = std::sqrt(vy * vy + vz * vz);
-    if (d.j_cross > 0.0) {
+    if (d.j_cross > 0.0 && d.j_cross <= std::numeric_limits<double>::max()) {
         const double inverse = 1.0 / d.j_cross;
         d.ey = vy * inverse;
         d.ez = vz * inverse;
+    } else if (d.j_cross > 0.0) {
+        // An infinite cross-flow (or squares that overflow): its direction from the components
+        // scaled by the larger, the infinite ones as +-1 (inf / inf would be NaN).
+        const double larger = std::max(std::abs(vy), std::abs(vz));
+        const auto unit = [larger](double c) {
+            return std::isinf(larger) ? (std::isinf(c) ? std::copysign(1.0, c) : 0.0) : c / larger;
+        };
+        const double y = unit(vy), z = unit(vz), length = std::sqrt(y * y + z * z);
+        d.ey = y / length;
+        d.ez = z / length;
     }
     return d;
 }

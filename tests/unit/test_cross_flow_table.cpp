@@ -19,6 +19,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 
 using namespace propload;
@@ -173,6 +174,20 @@ BOOST_AUTO_TEST_CASE(outside_the_directions_covered_is_flagged) {
     BOOST_TEST(propload_rt_steady_velocity(t, 0.4, 1.0, 0.0, 0.0, 0.0, 2.0, c) ==
                (PROPLOAD_RT_NAN(0) | PROPLOAD_RT_NAN(2)));
     BOOST_TEST(std::isnan(c[0]));
+    // Infinite or huge inputs are clamped, never NaN (found by fuzz_lookup: J = inf gave the
+    // cross-flow the direction inf / inf).
+    for (const double J : {std::numeric_limits<double>::infinity(), 1e300}) {
+        const unsigned flags = propload_rt_steady(t, J, 0.4, -1e270, -4e156, c);
+        BOOST_TEST((flags & (PROPLOAD_RT_ABOVE(0) | PROPLOAD_RT_BELOW(0))) != 0u);
+        for (const double v : c)
+            BOOST_TEST(std::isfinite(v));
+    }
+    for (const double big : {std::numeric_limits<double>::infinity(), 1e200}) {
+        BOOST_TEST((propload_rt_steady_velocity(t, 0.4, 1.0, big, -big, 1.0, 1.0, c) &
+                    PROPLOAD_RT_ABOVE(2)) != 0u);
+        for (const double v : c)
+            BOOST_TEST(std::isfinite(v));
+    }
     char text[200];
     propload_rt_table_flag_text(t, PROPLOAD_RT_ABOVE(2), 0, text, sizeof text);
     BOOST_TEST(std::string(text) == "J_cross above the table's range");
