@@ -134,20 +134,21 @@ add_test(NAME hostile_table_bit_flips COMMAND /usr/bin/python3 ${CMAKE_CURRENT_S
 set_tests_properties(hostile_table_bit_flips PROPERTIES FIXTURES_REQUIRED runtime_table)
 
 # Hostile copies of a good table (tests/hostile/damage_table.py): refused with exit 2 and a message.
-macro(propload_hostile_table defect regex)
+# The good table: runtime_small.h5 (format 1, fixture runtime_table) or cross_flow_export.h5
+# (format 2, fixture cross_flow_export).
+macro(propload_hostile_table_of good fixture defect regex)
   add_test(NAME hostile_table_${defect} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_tables.sh
-           $<TARGET_FILE:propload> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5
+           $<TARGET_FILE:propload> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${good}
            ${CMAKE_CURRENT_BINARY_DIR}/hostile_tables ${defect} "${regex}")
-  set_tests_properties(hostile_table_${defect} PROPERTIES FIXTURES_REQUIRED runtime_table)
+  set_tests_properties(hostile_table_${defect} PROPERTIES FIXTURES_REQUIRED ${fixture})
+endmacro()
+macro(propload_hostile_table defect regex)
+  propload_hostile_table_of(runtime_small.h5 runtime_table ${defect} "${regex}")
+endmacro()
+macro(propload_hostile_table_v2 defect regex)
+  propload_hostile_table_of(cross_flow_export.h5 cross_flow_export ${defect} "${regex}")
 endmacro()
 propload_hostile_table(schema_array "not a propload table")
-# ... and of a good table of format 2.
-macro(propload_hostile_table_v2 defect regex)
-  add_test(NAME hostile_table_${defect} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_tables.sh
-           $<TARGET_FILE:propload> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cross_flow_export.h5
-           ${CMAKE_CURRENT_BINARY_DIR}/hostile_tables ${defect} "${regex}")
-  set_tests_properties(hostile_table_${defect} PROPERTIES FIXTURES_REQUIRED cross_flow_export)
-endmacro()
 propload_hostile_table_v2(v2_without_frame "format version 2 without the root attribute 'frame'")
 propload_hostile_table_v2(v2_frame_foreign "format version 2 without the root attribute 'frame'")
 propload_hostile_table_v2(v2_steady_rank "/steady/coefficients is not 4-D")
