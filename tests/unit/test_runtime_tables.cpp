@@ -5,6 +5,7 @@
 #include "io/case_file.hpp"
 #include "propload/runtime.h"
 #include "rt_binary.hpp"
+#include "table/cross_flow_generator.hpp"
 #include "table/grid_spec.hpp"
 #include "table/table_generator.hpp"
 #include "table_file.hpp"
@@ -133,6 +134,44 @@ BOOST_AUTO_TEST_CASE(no_allocation_and_no_file_access_after_open) {
         any |= propload_rt_steady_batch(t, 3, J, p, a, b, batch, flags);
         propload_rt_axis(t, 0, 2, values, 16);
         propload_rt_dimensional(c, 1.225, 20.0, 3.25, c);
+    }
+    BOOST_TEST(allocations.load() == before);
+    BOOST_TEST(any == 0u);
+    propload_rt_close(t);
+}
+
+BOOST_AUTO_TEST_CASE(no_allocation_in_the_lookups_of_format_2) {
+    static const std::string path = [] {
+        std::filesystem::create_directories(work);
+        const auto out = (work / "cross_flow.h5").string();
+        TableProvenance p;
+        GenerateSettings s;
+        s.progress = false;
+        s.achieved_error_points = 0;
+        generate_cross_flow_table(
+            test::bundled_case("thesis_listing31"),
+            read_grid_spec(test::source_path("tests/data/cross_flow_small.grid.xml")), out, p, s);
+        return out;
+    }();
+    propload_rt_table* t = nullptr;
+    char err[512];
+    BOOST_REQUIRE_MESSAGE(propload_rt_open(path.c_str(), &t, err, sizeof err) == 0, err);
+    double c[6], ar[6], ai[6], br[6], bi[6], batch[18];
+    const double p[3] = {0.4, 0.4, 0.45}, u[3] = {20.0, 25.0, 30.0}, v[3] = {-3.0, 0.0, 4.0},
+                 w[3] = {5.0, 1.0, -2.0}, n[3] = {40.0, 40.0, 41.0};
+    unsigned flags[3];
+    propload_rt_hint hint{};
+    const long before = allocations.load();
+    unsigned any = 0;
+    for (int k = 0; k < 1000; ++k) {
+        const double alpha = -0.6 + 0.0012 * k, beta = 0.3 - 0.0006 * k;
+        any |= propload_rt_steady(t, 0.9, 0.4, alpha, beta, c);
+        any |= propload_rt_steady_velocity(t, 0.4, 30.0, 10.0 * beta, 10.0 * alpha, 40.0, 1.0, c);
+        any |= propload_rt_steady_velocity_hinted(t, &hint, 0.4, 30.0, 2.0, -3.0, 40.0, 1.0, c);
+        any |= propload_rt_steady_velocity_batch(t, 3, p, u, v, w, n, 1.0, batch, flags);
+        any |=
+            propload_rt_unsteady_derivatives(t, 0.9, 0.4, alpha, beta, 0.001 * k, ar, ai, br, bi);
+        propload_rt_body_axes(c, c);
     }
     BOOST_TEST(allocations.load() == before);
     BOOST_TEST(any == 0u);
