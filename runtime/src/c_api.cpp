@@ -4,6 +4,7 @@
 #include "interpolation_kernel.hpp"
 #include "rt_binary.hpp"
 #include "table_file.hpp"
+#include "table_format_v2.hpp"
 #include "wind_frame.hpp"
 
 #include <cmath>
@@ -57,10 +58,12 @@ inline unsigned cross_flow_steady(const propload_rt_table* t, const LookupTable&
     return flags;
 }
 
+// The steady table, or null (with coeff NaN when it can be written).
 const LookupTable* steady_table(const propload_rt_table* t, double coeff[6]) {
+    if (!coeff) return nullptr;
     const LookupTable* table = t ? t->set.get(TableKind::steady) : nullptr;
-    if ((!table || !coeff) && coeff) fill_nan(coeff, 6);
-    return coeff ? table : nullptr;
+    if (!table) fill_nan(coeff, 6);
+    return table;
 }
 
 unsigned steady_lookup(const propload_rt_table* t, unsigned* hints, double J, double pitch,
@@ -74,23 +77,30 @@ unsigned steady_lookup(const propload_rt_table* t, unsigned* hints, double J, do
     return table->evaluate(x, coeff, t->extrapolate, hints);
 }
 
-unsigned velocity_lookup(const propload_rt_table* t, unsigned* hints, double pitch, double u,
-                         double v, double w, double n, double diameter, double coeff[6]) {
-    const LookupTable* table = steady_table(t, coeff);
-    if (!table) return PROPLOAD_RT_NO_TABLE;
+// A velocity lookup in t's steady table (inline: the batch loop takes the table once).
+inline unsigned velocity_lookup_in(const propload_rt_table* t, const LookupTable& table,
+                                   unsigned* hints, double pitch, double u, double v, double w,
+                                   double n, double diameter, double coeff[6]) {
     const double nd = n * diameter;
     if (!(nd != 0.0) || !std::isfinite(nd)) { // also NaN
         fill_nan(coeff, 6);
         return PROPLOAD_RT_NAN(0) | PROPLOAD_RT_NAN(2);
     }
     if (cross_flow(t))
-        return cross_flow_steady(t, *table, hints, pitch,
+        return cross_flow_steady(t, table, hints, pitch,
                                  propload::rt::wind_of_velocity(u, v, w, 1.0 / nd), coeff);
     // Version 1: the angles of the velocity (alpha = atan2(w, u), beta = asin(v / V)).
     const double speed = std::sqrt(u * u + v * v + w * w);
     const double x[4] = {speed / nd, pitch, std::atan2(w, u),
                          speed > 0.0 ? std::asin(v / speed) : 0.0};
-    return table->evaluate(x, coeff, t->extrapolate, hints);
+    return table.evaluate(x, coeff, t->extrapolate, hints);
+}
+
+unsigned velocity_lookup(const propload_rt_table* t, unsigned* hints, double pitch, double u,
+                         double v, double w, double n, double diameter, double coeff[6]) {
+    const LookupTable* table = steady_table(t, coeff);
+    if (!table) return PROPLOAD_RT_NO_TABLE;
+    return velocity_lookup_in(t, *table, hints, pitch, u, v, w, n, diameter, coeff);
 }
 
 void copy_split(const double* interleaved, double* re, double* im) {
@@ -242,18 +252,15 @@ unsigned propload_rt_steady_velocity_batch(const propload_rt_table* t, size_t n,
     if (!pitch || !u || !v || !w || !rev_per_s || !coeff) return PROPLOAD_RT_NO_TABLE;
     unsigned all = 0;
     unsigned hints[4] = {0, 0, 0, 0};
-    const LookupTable* table = t ? t->set.get(TableKind::steady) : nullptr;
-    const bool fast = table && cross_flow(t) && std::isfinite(diameter) && diameter != 0.0;
+    const LookupTable* table = t ? t->set.get(TableKind::steady) : nullptr; // taken once
     for (size_t i = 0; i < n; ++i) {
-        const double nd = rev_per_s[i] * diameter;
-        // The common case in one loop: the table checked once, the kernel inline.
-        const unsigned f =
-            fast && nd != 0.0 && std::isfinite(nd)
-                ? cross_flow_steady(t, *table, hints, pitch[i],
-                                    propload::rt::wind_of_velocity(u[i], v[i], w[i], 1.0 / nd),
-                                    coeff + 6 * i)
-                : velocity_lookup(t, hints, pitch[i], u[i], v[i], w[i], rev_per_s[i], diameter,
-                                  coeff + 6 * i);
+        double* c = coeff + 6 * i;
+        unsigned f = PROPLOAD_RT_NO_TABLE;
+        if (table)
+            f = velocity_lookup_in(t, *table, hints, pitch[i], u[i], v[i], w[i], rev_per_s[i],
+                                   diameter, c);
+        else
+            fill_nan(c, 6);
         if (flags) flags[i] = f;
         all |= f;
     }
@@ -319,8 +326,7 @@ void propload_rt_dimensional(const double coeff[6], double rho, double n, double
 size_t propload_rt_table_flag_text(const propload_rt_table* t, unsigned flags, int table,
                                    char* text, size_t capacity) {
     if (!t || !cross_flow(t)) return propload_rt_flag_text(flags, table, text, capacity);
-    const char* axis_names[4] = {"J_axial", "pitch", "J_cross", "freq"};
-    return propload::rt::describe_flags(flags, axis_names, text, capacity);
+    return propload::rt::describe_flags(flags, propload::table_v2::axis_names, text, capacity);
 }
 
 void propload_rt_body_axes(const double in[6], double out[6]) {

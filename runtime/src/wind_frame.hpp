@@ -80,17 +80,17 @@ inline AngleChain angle_chain(double J, double alpha, double beta) {
     const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta),
                  sb = std::sin(beta);
     AngleChain c;
-    c.wind = wind_of_velocity(J * cb * ca, J * sb, J * cb * sa, 1.0);
     const double qy = sb, qz = cb * sa, cos_theta = cb * ca;
     const double sin_theta = std::sqrt(qy * qy + qz * qz);
-    // The direction of the cross-flow from the angles, so that it is defined at J = 0 too.
-    double ey = 0.0, ez = 1.0;
+    // What wind_of_angles gives, with the direction of the cross-flow from the angles alone, so
+    // that it is defined at J = 0 too.
+    c.wind.j_axial = J * cos_theta;
+    c.wind.j_cross = std::abs(J) * sin_theta;
     if (sin_theta > 0.0) {
-        ey = qy / sin_theta;
-        ez = qz / sin_theta;
+        c.wind.ey = qy / sin_theta;
+        c.wind.ez = qz / sin_theta;
     }
-    c.wind.ey = ey;
-    c.wind.ez = ez;
+    const double ey = c.wind.ey, ez = c.wind.ez;
     c.alpha_theta = cb * sa * sin_theta + cb * ca * cos_theta * ez;
     c.alpha_psi = -cb * ca * ey;
     c.beta_theta = sb * ca * sin_theta + cos_theta * (cb * ey - sb * sa * ez);
