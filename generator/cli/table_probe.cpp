@@ -8,7 +8,6 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -34,23 +33,10 @@ constexpr bool limit_address_space = true;
 constexpr bool limit_address_space = true;
 #endif
 
-bool is_hdf5(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    char head[8] = {};
-    // The signature at 0, or after a user block at 512 (the tables propload writes).
-    for (const std::streamoff offset : {std::streamoff{0}, std::streamoff{512}}) {
-        in.clear();
-        in.seekg(offset);
-        if (in.read(head, sizeof head) && std::memcmp(head, "\x89HDF\r\n\x1a\n", 8) == 0)
-            return true;
-    }
-    return false;
-}
-
 } // namespace
 
 void probe_table_file(const std::string& path) {
-    if (!is_hdf5(path)) return;
+    if (!rt::has_hdf5_signature(path)) return;
     std::fflush(nullptr);
     const pid_t child = fork();
     if (child < 0) return; // no process to spare: read in this one

@@ -14,7 +14,7 @@ namespace propload::rt {
 namespace {
 
 // HDF5 looks for its signature at 0, 512, 1024, 2048, ... (after a user block).
-bool has_hdf5_signature(std::ifstream& in, std::uintmax_t size) {
+bool signature_in(std::ifstream& in, std::uintmax_t size) {
     constexpr unsigned char signature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
     for (std::uintmax_t offset = 0; offset + 8 <= size; offset = offset ? 2 * offset : 512) {
         unsigned char head[8];
@@ -26,6 +26,14 @@ bool has_hdf5_signature(std::ifstream& in, std::uintmax_t size) {
 }
 
 } // namespace
+
+bool has_hdf5_signature(const std::string& path) {
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(path, error); // regular files only
+    if (error) return false;
+    std::ifstream in(path, std::ios::binary);
+    return in && signature_in(in, size);
+}
 
 std::string load_table_file(const std::string& path, TableSet& set) {
     // A regular file of bounded size: not /dev/zero, a FIFO or a directory.
@@ -39,7 +47,7 @@ std::string load_table_file(const std::string& path, TableSet& set) {
         return path + ": larger than " + std::to_string(max_table_file_bytes >> 30) + " GiB";
     std::ifstream in(path, std::ios::binary);
     if (!in) return path + ": cannot open";
-    if (has_hdf5_signature(in, size)) {
+    if (signature_in(in, size)) {
         const FileDigest digest = check_file_digest(path);
         if (digest == FileDigest::differs)
             return path + ": checksum mismatch: the file's SHA-256 is not the one stored when it "
