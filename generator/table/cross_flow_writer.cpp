@@ -93,27 +93,9 @@ void write_file(const std::string& path, const GridSpec& grid, const TableProven
     Id file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), H5Fclose);
     if (!file) throw InputError("cannot create the HDF5 file" + hdf5::system_reason());
     const hid_t f = file.get();
-    const int version = v2::schema_version, incomplete = 0, complete = 1;
-    hdf5::write_string_attribute(f, v1::attr_schema, v1::schema_name);
-    hdf5::write_number_attribute(f, v1::attr_schema_version, H5T_NATIVE_INT, &version, 1);
-    hdf5::write_number_attribute(f, v1::attr_complete, H5T_NATIVE_INT, &incomplete, 1);
-    hdf5::write_string_attribute(f, v1::attr_file_digest, v1::file_digest_kind);
+    const int complete = 1;
+    hdf5::write_root_attributes(f, v2::schema_version, p);
     hdf5::write_string_attribute(f, v2::attr_frame, v2::frame_name);
-    const std::pair<const char*, const std::string*> strings[] = {
-        {"program_version", &p.program_version},
-        {"creation_time", &p.creation_time},
-        {"case_name", &p.case_name},
-        {"case_file", &p.case_path},
-        {"case_xml", &p.case_xml},
-        {"case_sha256", &p.case_sha256},
-        {"grid_file", &p.grid_path},
-        {"grid_xml", &p.grid_xml},
-        {"grid_sha256", &p.grid_sha256},
-        {v1::attr_options, &p.options_json}};
-    for (const auto& [name, value] : strings)
-        hdf5::write_string_attribute(f, name, *value);
-    hdf5::write_number_attribute(f, "blade_angle_075R_at_zero_pitch", H5T_NATIVE_DOUBLE,
-                                 &p.blade_angle_075_at_zero_pitch_rad, 1);
     if (grid.steady) {
         Id group(H5Gcreate2(f, v1::steady_group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
         const auto scales = create_axes(group.get(), {&t.j_axial, &t.pitch_rad, &t.j_cross});

@@ -1,6 +1,9 @@
 #pragma once
 // What the table writers share of HDF5's C API: ids closed on scope exit, error checks that say
-// what failed and why (a full disk, a file size limit), attributes, the complex element type.
+// what failed and why (a full disk, a file size limit), attributes, the complex element type, and
+// the root attributes of both table formats.
+#include "table_writer.hpp"
+
 #include <hdf5.h>
 
 #include <string>
@@ -38,5 +41,9 @@ Id complex_type(); // compound {r: float64, i: float64}
 void write_string_attribute(hid_t object, const char* name, const std::string& value);
 void write_number_attribute(hid_t object, const char* name, hid_t type, const void* values,
                             hsize_t count);
+
+// schema, schema_version, complete = 0, file_digest and the provenance (schemas/table-v1.md,
+// "Root attributes"; format 2 keeps them).
+void write_root_attributes(hid_t file, int schema_version, const TableProvenance& provenance);
 
 } // namespace propload::hdf5

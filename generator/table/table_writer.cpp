@@ -203,23 +203,7 @@ TableWriter TableWriter::create_unchecked(const std::string& path, const GridSpe
     if (!impl->file) throw InputError(path + ": cannot create the HDF5 file");
     const hid_t f = impl->file.get();
 
-    write_string_attribute(f, v1::attr_schema, v1::schema_name);
-    const int version = v1::schema_version, incomplete = 0;
-    write_number_attribute(f, v1::attr_schema_version, H5T_NATIVE_INT, &version, 1);
-    write_number_attribute(f, v1::attr_complete, H5T_NATIVE_INT, &incomplete, 1);
-    write_string_attribute(f, v1::attr_file_digest, v1::file_digest_kind);
-    write_string_attribute(f, "program_version", p.program_version);
-    write_string_attribute(f, "creation_time", p.creation_time);
-    write_string_attribute(f, "case_name", p.case_name);
-    write_string_attribute(f, "case_file", p.case_path);
-    write_string_attribute(f, "case_xml", p.case_xml);
-    write_string_attribute(f, "case_sha256", p.case_sha256);
-    write_string_attribute(f, "grid_file", p.grid_path);
-    write_string_attribute(f, "grid_xml", p.grid_xml);
-    write_string_attribute(f, "grid_sha256", p.grid_sha256);
-    write_string_attribute(f, v1::attr_options, p.options_json);
-    write_number_attribute(f, "blade_angle_075R_at_zero_pitch", H5T_NATIVE_DOUBLE,
-                           &p.blade_angle_075_at_zero_pitch_rad, 1);
+    hdf5::write_root_attributes(f, v1::schema_version, p);
 
     Id axes(H5Gcreate2(f, v1::axes_group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     create_axis(f, 0, grid.advance_ratio);
