@@ -7,9 +7,9 @@
 #include "grid_axis.hpp"
 #include "table_limits.hpp"
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -79,6 +79,29 @@ bool read_bool(const XmlDocument& doc, const xmlNode* node, const char* name, bo
     doc.fail(node, std::string("attribute '") + name + "' must be true or false, not '" + v + "'");
 }
 
+// Every axis given can make a table axis (rt::axis_problem); the message names the axis.
+void check_axes(const XmlDocument& doc,
+                std::initializer_list<std::pair<const char*, const std::vector<double>*>> named) {
+    for (const auto& [name, values] : named) {
+        if (values->empty()) continue;
+        if (const auto problem = rt::axis_problem(*values); !problem.empty())
+            doc.fail(doc.root(), std::string("axis '") + name + "': " + problem);
+    }
+}
+
+// The table over these axes holds at most rt::max_table_points points; multiplied one axis at
+// a time (each below max_axis_points), so no product can wrap.
+void check_table_points(const XmlDocument& doc,
+                        std::initializer_list<const std::vector<double>*> axes) {
+    std::size_t points = 1;
+    for (const std::vector<double>* axis : axes) {
+        points *= axis->size();
+        if (points > rt::max_table_points)
+            doc.fail(doc.root(), "the grid has more than " + std::to_string(rt::max_table_points) +
+                                     " points in one table");
+    }
+}
+
 // Version 2: (J_axial, pitch_deg, J_cross[, freq]); J and the angles belong to version 1.
 void read_cross_flow_axes(const XmlDocument& doc, GridSpec& spec) {
     spec.format_version = 2;
@@ -107,23 +130,13 @@ void read_cross_flow_axes(const XmlDocument& doc, GridSpec& spec) {
     }
     for (auto& a : spec.pitch_rad)
         a *= deg;
-    const std::pair<const char*, const std::vector<double>*> named[4] = {
-        {"J_axial", &spec.j_axial},
-        {"pitch_deg", &spec.pitch_rad},
-        {"J_cross", &spec.j_cross},
-        {"freq", &spec.freq}};
-    for (const auto& [name, values] : named) {
-        if (values->empty()) continue;
-        if (const auto problem = rt::axis_problem(*values); !problem.empty())
-            doc.fail(doc.root(), std::string("axis '") + name + "': " + problem);
-    }
-    std::size_t points = spec.j_axial.size() * spec.pitch_rad.size(); // each <= 1e5: no wrap
-    for (const std::size_t n : {spec.j_cross.size(), std::max<std::size_t>(spec.freq.size(), 1)}) {
-        points *= n;
-        if (points > rt::max_table_points)
-            doc.fail(doc.root(), "the grid has more than " + std::to_string(rt::max_table_points) +
-                                     " points in one table");
-    }
+    check_axes(doc, {{"J_axial", &spec.j_axial},
+                     {"pitch_deg", &spec.pitch_rad},
+                     {"J_cross", &spec.j_cross},
+                     {"freq", &spec.freq}});
+    check_table_points(doc, {&spec.j_axial, &spec.pitch_rad, &spec.j_cross});
+    if (!spec.freq.empty())
+        check_table_points(doc, {&spec.j_axial, &spec.pitch_rad, &spec.j_cross, &spec.freq});
     if (spec.target_error > 0.0 &&
         spec.j_axial.size() * spec.pitch_rad.size() * spec.j_cross.size() > spec.max_points)
         doc.fail(doc.root(), "maxPoints is below the points of the axes given");
@@ -231,32 +244,17 @@ GridSpec read_grid_spec(const std::string& path) {
         if (std::abs(b) > 0.5 * std::numbers::pi + 1e-12)
             doc.fail(doc.root(), "axis 'beta_deg' must lie in [-90, 90]");
     }
-    const std::pair<const char*, const std::vector<double>*> named_axes[5] = {
-        {"J", &spec.advance_ratio},
-        {"pitch_deg", &spec.pitch_rad},
-        {"alpha_deg", &spec.alpha_rad},
-        {"beta_deg", &spec.beta_rad},
-        {"freq", &spec.freq}};
-    for (const auto& [name, values] : named_axes) {
-        if (values->empty()) continue;
-        if (const auto problem = rt::axis_problem(*values); !problem.empty())
-            doc.fail(doc.root(), std::string("axis '") + name + "': " + problem);
-    }
-    // Multiplied one axis at a time (each below max_axis_points), so no product can wrap.
-    for (const auto* last :
-         {spec.steady ? &spec.beta_rad : nullptr, spec.unsteady ? &spec.freq : nullptr}) {
-        if (!last) continue;
-        std::size_t points = 1;
-        const std::vector<double>* axes_of_table[4] = {&spec.advance_ratio, &spec.pitch_rad,
-                                                       &spec.alpha_rad, last};
-        for (const std::vector<double>* axis : axes_of_table) {
-            points *= axis->size();
-            if (points > rt::max_table_points)
-                doc.fail(doc.root(), "the grid has more than " +
-                                         std::to_string(rt::max_table_points) +
-                                         " points in one table");
-        }
-    }
+    check_axes(doc, {{"J", &spec.advance_ratio},
+                     {"pitch_deg", &spec.pitch_rad},
+                     {"alpha_deg", &spec.alpha_rad},
+                     {"beta_deg", &spec.beta_rad},
+                     {"freq", &spec.freq}});
+    if (spec.steady)
+        check_table_points(doc,
+                           {&spec.advance_ratio, &spec.pitch_rad, &spec.alpha_rad, &spec.beta_rad});
+    if (spec.unsteady)
+        check_table_points(doc,
+                           {&spec.advance_ratio, &spec.pitch_rad, &spec.alpha_rad, &spec.freq});
     return spec;
 }
 
