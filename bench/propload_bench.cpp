@@ -9,6 +9,7 @@
 #include "model/unsteady.hpp"
 #include "propload/runtime.h"
 #include "table/cross_flow_generator.hpp"
+#include "table/cross_flow_tables.hpp"
 #include "table/grid_spec.hpp"
 #include "table/table_generator.hpp"
 #include "thread_cpu_time.hpp"
@@ -97,16 +98,12 @@ std::vector<OperatingPoint> random_points(const propload_rt_table* t, int count,
     return points;
 }
 
-// The range of each component over the table's nodes: max - min, and for a version 2 table's
-// in-plane pairs, which its lookups turn through every direction, twice the largest magnitude.
-std::array<double, 6> component_ranges(const propload_rt_table* t) {
+// The values at the table's nodes, 6 per node (format 2: in the reference frame).
+std::vector<double> node_values(const propload_rt_table* t) {
     const Axes axes = steady_axes(t);
     const bool v2 = propload_rt_format_version(t) == 2;
-    std::array<double, 6> low, high, range{};
-    low.fill(1e300);
-    high.fill(-1e300);
-    double in_plane[2] = {0.0, 0.0};
     const std::vector<double> single{0.0};
+    std::vector<double> values;
     for (const double j : axes.a[0])
         for (const double p : axes.a[1])
             for (const double a : axes.a[2])
@@ -116,20 +113,9 @@ std::array<double, 6> component_ranges(const propload_rt_table* t) {
                         propload_rt_steady_velocity(t, p, j, 0.0, a, 1.0, 1.0, c);
                     else
                         propload_rt_steady(t, j, p, a, b, c);
-                    for (int k = 0; k < 6; ++k) {
-                        low[k] = std::min(low[k], c[k]);
-                        high[k] = std::max(high[k], c[k]);
-                    }
-                    for (int pair = 0; pair < 2; ++pair)
-                        in_plane[pair] =
-                            std::max(in_plane[pair], std::hypot(c[3 * pair + 1], c[3 * pair + 2]));
+                    values.insert(values.end(), c, c + 6);
                 }
-    for (int k = 0; k < 6; ++k)
-        range[k] = v2 && k % 3 != 0 ? 2.0 * in_plane[k / 3] : high[k] - low[k];
-    const double largest = *std::max_element(range.begin(), range.end());
-    for (auto& r : range)
-        r = std::max(r, 1e-6 * largest);
-    return range;
+    return values;
 }
 
 } // namespace
@@ -305,7 +291,8 @@ int main(int argc, char** argv) {
 
     // 6. Table error against direct evaluation at random points of the domain (of the table, or
     // of --sample-table), with the table's own tolerance, relative to each component's range.
-    const auto range = component_ranges(table);
+    // The generator's convention (the in-plane pairs of format 2 turn through every direction).
+    const auto range = component_ranges(node_values(table), v2);
     SteadyOptions table_options;
     if (!grid_path.empty())
         table_options.integration.tolerance = read_grid_spec(grid_path).tolerance;

@@ -22,7 +22,8 @@ ReferenceSample reference_sample(const Propeller& propeller, const SteadyOptions
     return s;
 }
 
-std::array<double, 6> component_ranges(const std::vector<double>& values) {
+std::array<double, 6> component_ranges(const std::vector<double>& values,
+                                       bool in_plane_pairs_turn) {
     std::array<double, 6> low, high, range{};
     low.fill(1e300);
     high.fill(-1e300);
@@ -36,10 +37,9 @@ std::array<double, 6> component_ranges(const std::vector<double>& values) {
             in_plane[pair] = std::max(
                 in_plane[pair], std::hypot(values[p + 3 * pair + 1], values[p + 3 * pair + 2]));
     }
-    for (std::size_t pair = 0; pair < 2; ++pair) {
-        range[3 * pair] = std::max(high[3 * pair] - low[3 * pair], 0.0);
-        range[3 * pair + 1] = range[3 * pair + 2] = 2.0 * in_plane[pair];
-    }
+    for (std::size_t c = 0; c < 6; ++c)
+        range[c] = in_plane_pairs_turn && c % 3 != 0 ? 2.0 * in_plane[c / 3]
+                                                     : std::max(high[c] - low[c], 0.0);
     const double largest = *std::max_element(range.begin(), range.end());
     for (auto& r : range)
         r = std::max(r, 1e-6 * largest);

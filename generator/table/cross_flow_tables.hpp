@@ -43,10 +43,11 @@ struct ReferenceSample {
 ReferenceSample reference_sample(const Propeller& propeller, const SteadyOptions& options,
                                  double j_axial, double pitch_rad, double j_cross);
 
-// The range of each component over every inflow direction, from reference-frame values (6 per
-// point): max - min for CFx and CMx; for the in-plane pairs, which the rotation turns through
-// every direction, twice the largest magnitude of (CFy, CFz) or (CMy, CMz). A range below 1e-6
-// of the largest is raised to that floor (a component zero by symmetry).
-std::array<double, 6> component_ranges(const std::vector<double>& values);
+// The range of each component, from values at a table's nodes (6 per point): max - min; for a
+// table of format 2 (reference-frame values, turned by the lookups through every direction),
+// twice the largest magnitude of (CFy, CFz) or (CMy, CMz) for the in-plane pairs. A range below
+// 1e-6 of the largest is raised to that floor (a component zero by symmetry).
+std::array<double, 6> component_ranges(const std::vector<double>& values,
+                                       bool in_plane_pairs_turn = true);
 
 } // namespace propload
