@@ -114,8 +114,8 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     // No flow, or so little that every root would be trivial (lambda_p^2 below the tolerance of
     // eq. 3.2 needs an inflow as small): where the retreating blade of a disk edgewise to the flow
     // moves with the cross-flow, x = lambda.
-    const bool no_flow = inflow.axial * inflow.axial + inflow.tangential * inflow.tangential <=
-                         trivial_tolerance;
+    const double speed_sq = inflow.axial * inflow.axial + inflow.tangential * inflow.tangential;
+    const bool no_flow = speed_sq <= trivial_tolerance;
     if (no_flow || geometry.tip_loss_exponent_scale <= 0.0) {
         return {
             evaluate_section_equations(geometry, airfoil, inflow, -inflow.axial, inflow.tangential),
@@ -123,8 +123,7 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     }
     const double phi0 = std::atan2(inflow.axial, inflow.tangential);
     // Inflows are bounded (J <= 20): no overflow for std::hypot to guard against, at its cost.
-    const double speed =
-        std::sqrt(inflow.axial * inflow.axial + inflow.tangential * inflow.tangential);
+    const double speed = std::sqrt(speed_sq);
     double previous[2] = {residual(phi0).residual, 0.0};
     previous[1] = previous[0];
     // sin and cos at the scan points, stepped by rotation through +-scan_step (the residual's

@@ -100,9 +100,9 @@ Placement place_breakpoints(const Propeller& propeller, const SteadyOptions& opt
                     }
                 }
                 if (!(error > 0.5 * target_error) || hi - lo < 2.0 * smallest) continue;
-                auto grown = result.axes;
-                grown[axis].push_back(mid);
-                if (points_of(grown) > max_points) {
+                if (points_of(result.axes) / result.axes[axis].size() *
+                        (result.axes[axis].size() + 1) >
+                    max_points) { // the table with one more breakpoint on this axis
                     result.budget_reached = true;
                     break;
                 }
