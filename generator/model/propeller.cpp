@@ -1,5 +1,7 @@
 #include "propeller.hpp"
 
+#include "azimuth.hpp"
+#include "inflow_field.hpp"
 #include "theodorsen.hpp"
 
 #include <cmath>
@@ -12,15 +14,15 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-// Elemental coefficients per dx dgamma, x = r/R (eqs. 2.53-2.55 with |u|, corrected signs of
-// dFz and dMz, see propeller.hpp): dCT = 4 x |u| lambda_a F / pi, dCQ = 4 x^2 |u| lambda_r F / pi.
-LoadVector<double> elemental_loads(const SectionGeometry& g, const SectionEquations& eq,
-                                   double azimuth) {
+// Elemental coefficients per dx dgamma, x = r/R, at the azimuth with sine s and cosine c (eqs.
+// 2.53-2.55 with |u|, corrected signs of dFz and dMz, see propeller.hpp):
+// dCT = 4 x |u| lambda_a F / pi, dCQ = 4 x^2 |u| lambda_r F / pi.
+LoadVector<double> elemental_loads(const SectionGeometry& g, const SectionEquations& eq, double s,
+                                   double c) {
     const double x = g.radius_ratio;
     const double momentum = 4.0 * x * eq.momentum_sign * eq.u * eq.tip_loss.factor / pi;
     const double dct = momentum * eq.lambda_a;
     const double dcq = momentum * x * eq.lambda_r;
-    const double s = std::sin(azimuth), c = std::cos(azimuth);
     return {dct, dcq / x * s, -dcq / x * c, -dcq, dct * x * s, -dct * x * c};
 }
 
@@ -54,17 +56,11 @@ SectionGeometry Propeller::section_geometry(double radius_ratio, double pitch_ra
 }
 
 SectionInflow Propeller::inflow(const OperatingPoint& op, double radius_ratio, double gamma_rad) {
-    const double lambda = op.advance_ratio / pi; // eq. 2.44
-    const double cb = std::cos(op.beta_rad), sb = std::sin(op.beta_rad);
-    return {lambda * cb * std::cos(op.alpha_rad), // eq. 2.45
-            radius_ratio +
-                lambda * (sb * std::sin(gamma_rad) -
-                          cb * std::sin(op.alpha_rad) * std::cos(gamma_rad))}; // eq. 2.46
+    return InflowField(op).at(radius_ratio, std::sin(gamma_rad), std::cos(gamma_rad));
 }
 
 double Propeller::cross_flow_azimuth(const OperatingPoint& op) {
-    // lambda (sin(beta) sin(gamma) - cos(beta) sin(alpha) cos(gamma)) of eq. 2.46
-    return std::atan2(std::sin(op.beta_rad), -std::cos(op.beta_rad) * std::sin(op.alpha_rad));
+    return InflowField(op).cross_flow_azimuth();
 }
 
 SteadyResult Propeller::steady(const OperatingPoint& op, const SteadyOptions& options,
@@ -75,24 +71,27 @@ SteadyResult Propeller::steady(const OperatingPoint& op, const SteadyOptions& op
     const double x_hub = geometry_.hub_radius_m / R;
 
     const bool need_lag = options.phase_lag || sections != nullptr;
+    const InflowField inflow_field(op);
     // The loads of one solved section at the azimuths in `azimuths` (one, or the pair
     // gamma_c +- delta that see the same flow).
     const auto loads_at = [&](const SectionGeometry& g, const AirfoilSet::AtRadius& airfoil,
-                              std::initializer_list<double> azimuths) {
+                              std::initializer_list<Azimuth> azimuths) {
+        const Azimuth& first = *azimuths.begin();
         const auto solution =
-            solve_section(g, airfoil, inflow(op, g.radius_ratio, *azimuths.begin()));
+            solve_section(g, airfoil, inflow_field.at(g.radius_ratio, first.sin, first.cos));
         result.counts.add(solution.status);
         const double lag = need_lag ? phase_lag_rad(g, solution.equations) : 0.0;
+        const Azimuth lag_turn = options.phase_lag ? Azimuth::of(lag) : Azimuth::zero();
         LoadVector<double> sum{};
-        for (const double gamma : azimuths) {
+        for (const Azimuth& azimuth : azimuths) {
             if (sections) {
                 const auto& e = solution.equations;
-                sections->push_back({g.radius_ratio * R, gamma, e.lambda_a, e.lambda_r, e.phi,
-                                     e.alpha_b, e.tip_loss.factor, e.ct, e.cq, lag,
+                sections->push_back({g.radius_ratio * R, azimuth.gamma, e.lambda_a, e.lambda_r,
+                                     e.phi, e.alpha_b, e.tip_loss.factor, e.ct, e.cq, lag,
                                      solution.status});
             }
-            sum = sum +
-                  elemental_loads(g, solution.equations, options.phase_lag ? gamma + lag : gamma);
+            const Azimuth acting = Azimuth::sum(azimuth, lag_turn);
+            sum = sum + elemental_loads(g, solution.equations, acting.sin, acting.cos);
         }
         return sum;
     };
@@ -101,12 +100,13 @@ SteadyResult Propeller::steady(const OperatingPoint& op, const SteadyOptions& op
         // All azimuths see the same flow: the ring integral is 2 pi times the thrust and torque
         // terms, and the in-plane terms integrate to zero exactly.
         const auto ring = [&](double x) {
-            const auto e = loads_at(section_geometry(x, op.pitch_rad), airfoil_at(x), {0.0});
+            const auto e =
+                loads_at(section_geometry(x, op.pitch_rad), airfoil_at(x), {Azimuth::zero()});
             return LoadVector<double>{2.0 * pi * e[0], 0.0, 0.0, 2.0 * pi * e[3], 0.0, 0.0};
         };
         result.coefficients = integrate_over_radius(ring, x_hub, options.integration, report);
     } else {
-        const double gamma_c = cross_flow_azimuth(op);
+        const Azimuth cross_flow = Azimuth::of(inflow_field.cross_flow_azimuth());
         const auto ring_integral = [&](double x, const IntegrationSettings& ring_settings,
                                        double scale) {
             const auto g = section_geometry(x, op.pitch_rad);
@@ -115,14 +115,16 @@ SteadyResult Propeller::steady(const OperatingPoint& op, const SteadyOptions& op
             // that finite differences across operating points see the same nodes), and then
             // the two azimuths of a pair need a solve each.
             const bool fixed_nodes = ring_settings.fixed_azimuth_points > 0;
-            const double anchor = fixed_nodes ? 0.0 : gamma_c;
+            const Azimuth anchor = fixed_nodes ? Azimuth::zero() : cross_flow;
             const auto pair = [&](double delta) {
+                const Azimuth offset = Azimuth::of(delta);
+                const Azimuth plus = Azimuth::sum(anchor, offset);
                 if (delta == 0.0 || delta == pi) // the pair is one azimuth, counted twice
-                    return 2.0 * loads_at(g, airfoil, {anchor + delta});
+                    return 2.0 * loads_at(g, airfoil, {plus});
+                const Azimuth minus = Azimuth::sum(anchor, offset.mirrored());
                 if (fixed_nodes)
-                    return loads_at(g, airfoil, {anchor + delta}) +
-                           loads_at(g, airfoil, {anchor - delta});
-                return loads_at(g, airfoil, {anchor + delta, anchor - delta});
+                    return loads_at(g, airfoil, {plus}) + loads_at(g, airfoil, {minus});
+                return loads_at(g, airfoil, {plus, minus});
             };
             return integrate_ring(pair, ring_settings, report, scale);
         };

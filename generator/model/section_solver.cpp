@@ -1,5 +1,6 @@
 #include "section_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -11,6 +12,7 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double scan_step = pi / 180.0;
 constexpr double trivial_tolerance = 1e-12; // eq. 3.2 on lambda_p^2
+constexpr double newton_converged_step = 1e-9;
 
 // The one-unknown residual in phi and what follows from it.
 class PhiResidual {
@@ -91,13 +93,19 @@ Root refine_root(const PhiResidual& residual, Bracket b) {
         const auto v = residual(phi);
         if (v.residual == 0.0) return {phi, newton_only};
         ((v.residual > 0.0) == positive_at_hi ? b.hi : b.lo) = phi;
-        double next = v.slope != 0.0 ? phi - v.residual / v.slope : b.lo - 1.0;
-        if (!(next > b.lo && next < b.hi)) {
-            next = 0.5 * (b.lo + b.hi);
-            newton_only = false;
+        const double newton = v.slope != 0.0 ? phi - v.residual / v.slope : b.lo - 1.0;
+        // Newton converges quadratically: after a step of 1e-9 the root is within ~1e-18 of the
+        // new iterate. Iterating further chases round-off: an iterate an ulp past the root
+        // becomes a bracket end, the next step lands on it, and dozens of bisections followed.
+        if (std::abs(newton - phi) <= newton_converged_step)
+            return {std::clamp(newton, b.lo, b.hi), newton_only};
+        if (newton > b.lo && newton < b.hi) {
+            phi = newton;
+            continue;
         }
-        if (std::abs(next - phi) <= 1e-14 || b.hi - b.lo <= 1e-15) return {next, newton_only};
-        phi = next;
+        newton_only = false;
+        phi = 0.5 * (b.lo + b.hi);
+        if (b.hi - b.lo <= 1e-15) return {phi, newton_only};
     }
     return {0.5 * (b.lo + b.hi), false};
 }
@@ -133,7 +141,11 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     double cos_at[2] = {inflow.tangential / speed, inflow.tangential / speed};
     constexpr int steps = 180;
     for (int k = 1; k <= steps; ++k) {
-        std::optional<Root> found;
+        struct Candidate {
+            Root root;
+            double lambda_p;
+        };
+        std::optional<Candidate> found;
         for (int side = 0; side < 2; ++side) {
             const double direction = side == 0 ? 1.0 : -1.0;
             const double a = phi0 + direction * (k - 1) * scan_step;
@@ -147,12 +159,14 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             if (!sign_change(ra, rb)) continue;
             const Root root =
                 refine_root(residual, a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra});
-            if (!residual.valid(residual(root.phi))) continue;
-            if (!found || std::abs(root.phi - phi0) < std::abs(found->phi - phi0)) found = root;
+            const auto at_root = residual(root.phi);
+            if (!residual.valid(at_root)) continue;
+            if (!found || std::abs(root.phi - phi0) < std::abs(found->root.phi - phi0))
+                found = Candidate{root, at_root.lambda_p};
         }
         if (found) {
-            return {residual.state(found->phi, residual(found->phi).lambda_p),
-                    found->newton ? SectionStatus::newton : SectionStatus::fallback};
+            return {residual.state(found->root.phi, found->lambda_p),
+                    found->root.newton ? SectionStatus::newton : SectionStatus::fallback};
         }
     }
     return {evaluate_section_equations(geometry, airfoil, inflow, 0.0, 0.0), SectionStatus::failed};

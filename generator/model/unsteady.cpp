@@ -1,5 +1,7 @@
 #include "unsteady.hpp"
 
+#include "azimuth.hpp"
+#include "inflow_field.hpp"
 #include "theodorsen.hpp"
 
 #include <array>
@@ -99,7 +101,8 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
     const bool axisymmetric = op.alpha_rad == 0.0 && op.beta_rad == 0.0;
     IntegrationReport report;
 
-    const double gamma_c = Propeller::cross_flow_azimuth(op);
+    const InflowField inflow_field(op);
+    const Azimuth cross_flow = Azimuth::of(inflow_field.cross_flow_azimuth());
     const InflowDerivative inflow_derivative(op);
     const auto linearise = [&](const SectionGeometry& g, const SectionSolution& solution) {
         std::vector<SectionLinearisation> per_frequency;
@@ -111,10 +114,10 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
     // The derivatives of one section at the azimuths that share its steady solution (one, the
     // pair gamma_c +- delta, or in axial flow every azimuth), summed.
     const auto derivatives_at = [&](const std::vector<SectionLinearisation>& per_frequency,
-                                    std::initializer_list<double> azimuths) {
+                                    std::initializer_list<Azimuth> azimuths) {
         std::vector<Complex> values(per_angle * na);
-        for (const double gamma : azimuths) {
-            const double s = std::sin(gamma), c = std::cos(gamma);
+        for (const Azimuth& azimuth : azimuths) {
+            const double s = azimuth.sin, c = azimuth.cos;
             for (std::size_t a = 0; a < na; ++a) {
                 const auto d_inflow = inflow_derivative(angles[a], s, c);
                 for (std::size_t f = 0; f < nf; ++f) {
@@ -127,8 +130,9 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
         return values;
     };
     const auto solve = [&](const SectionGeometry& g, const AirfoilSet::AtRadius& airfoil,
-                           double gamma) {
-        auto solution = solve_section(g, airfoil, Propeller::inflow(op, g.radius_ratio, gamma));
+                           const Azimuth& azimuth) {
+        auto solution =
+            solve_section(g, airfoil, inflow_field.at(g.radius_ratio, azimuth.sin, azimuth.cos));
         result.counts.add(solution.status);
         return solution;
     };
@@ -139,12 +143,14 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
         // In axial flow every azimuth has the same steady solution: solve and linearise it once
         // per ring.
         std::optional<std::vector<SectionLinearisation>> shared;
-        if (axisymmetric) shared = linearise(g, solve(g, airfoil, 0.0));
+        if (axisymmetric) shared = linearise(g, solve(g, airfoil, Azimuth::zero()));
         // A fixed rule keeps its nodes at gamma = 2 pi k / N (Propeller::steady does the same).
         const bool fixed_nodes = ring_settings.fixed_azimuth_points > 0;
-        const double anchor = fixed_nodes ? 0.0 : gamma_c;
+        const Azimuth anchor = fixed_nodes ? Azimuth::zero() : cross_flow;
         const auto pair = [&](double delta) {
-            const double plus = anchor + delta, minus = anchor - delta;
+            const Azimuth offset = Azimuth::of(delta);
+            const Azimuth plus = Azimuth::sum(anchor, offset);
+            const Azimuth minus = Azimuth::sum(anchor, offset.mirrored());
             std::vector<SectionLinearisation> solved_here;
             if (!shared) solved_here = linearise(g, solve(g, airfoil, plus));
             const auto& at_plus = shared ? *shared : solved_here;
