@@ -10,7 +10,8 @@
 // see the same flow, so one section solve serves two azimuths; delta in [0, pi]):
 // - the trapezoidal rule with doubling, which converges geometrically for a smooth periodic
 //   integrand, handed to adaptive Simpson where it does not converge (a section changing
-//   solution branch, deep stall), so that only such rings are refined locally;
+//   solution branch, deep stall), so that only such rings are refined locally; Simpson starts
+//   from the trapezoid's nodes, which are its first two levels;
 // - or adaptive Simpson throughout (the thesis's eqs. 3.10-3.11 with r and gamma exchanged).
 //
 // Error control: adaptive Simpson (Algorithm 2) checks each component j against tol * |f_j|_1,
@@ -159,6 +160,37 @@ Vec simpson_refine(F& f, double a, double b, const Vec& fa, const Vec& fm, const
            simpson_refine(f, m, b, fm, fr, fb, right, length, l1, tolerance, depth + 1, unresolved);
 }
 
+// Simpson over [a, b] of f from its values at 2 P + 1 equally spaced nodes (P panels): the
+// composite rule when `adapt` is false, else adaptive refinement of every panel (Algorithm 2).
+template <class F, class Vec>
+Vec simpson_from_nodes(F& f, double a, double b, const std::vector<Vec>& nodes, double tolerance,
+                       bool adapt, IntegrationReport& report) {
+    const int panels = static_cast<int>(nodes.size() / 2);
+    const double h = (b - a) / panels;
+    std::vector<Vec> panel_sums(panels);
+    Vec total = zero_like(nodes[0]);
+    auto l1 = magnitude(total);
+    for (int p = 0; p < panels; ++p) {
+        panel_sums[p] = (h / 6.0) * (nodes[2 * p] + (4.0 * nodes[2 * p + 1] + nodes[2 * p + 2]));
+        total = total + panel_sums[p];
+        l1 = l1 + (h / 6.0) * (magnitude(nodes[2 * p]) +
+                               (4.0 * magnitude(nodes[2 * p + 1]) + magnitude(nodes[2 * p + 2])));
+    }
+    if (!adapt) return total;
+    l1 = with_floor(l1);
+    total = zero_like(total);
+    auto unresolved = magnitude(total);
+    for (int p = 0; p < panels; ++p) {
+        total = total + simpson_refine(f, a + p * h, a + (p + 1) * h, nodes[2 * p],
+                                       nodes[2 * p + 1], nodes[2 * p + 2], panel_sums[p], b - a, l1,
+                                       tolerance, 1, unresolved);
+    }
+    for (std::size_t j = 0; j < unresolved.size(); ++j) {
+        if (unresolved[j] > tolerance * l1[j]) report.converged = false;
+    }
+    return total;
+}
+
 } // namespace detail
 
 // Adaptive (or, with fixed_panels > 0, composite) Simpson over [a, b] of f: double -> Vec, Vec a
@@ -172,28 +204,7 @@ auto integrate_simpson(F&& f, double a, double b, double tolerance, int fixed_pa
     std::vector<Vec> nodes(2 * panels + 1);
     for (int i = 0; i <= 2 * panels; ++i)
         nodes[i] = f(a + 0.5 * h * i);
-    std::vector<Vec> panel_sums(panels);
-    Vec total = zero_like(nodes[0]);
-    auto l1 = magnitude(total);
-    for (int p = 0; p < panels; ++p) {
-        panel_sums[p] = (h / 6.0) * (nodes[2 * p] + (4.0 * nodes[2 * p + 1] + nodes[2 * p + 2]));
-        total = total + panel_sums[p];
-        l1 = l1 + (h / 6.0) * (magnitude(nodes[2 * p]) +
-                               (4.0 * magnitude(nodes[2 * p + 1]) + magnitude(nodes[2 * p + 2])));
-    }
-    if (fixed_panels > 0) return total;
-    l1 = detail::with_floor(l1);
-    total = zero_like(total);
-    auto unresolved = magnitude(total);
-    for (int p = 0; p < panels; ++p) {
-        total = total + detail::simpson_refine(f, a + p * h, a + (p + 1) * h, nodes[2 * p],
-                                               nodes[2 * p + 1], nodes[2 * p + 2], panel_sums[p],
-                                               b - a, l1, tolerance, 1, unresolved);
-    }
-    for (std::size_t j = 0; j < unresolved.size(); ++j) {
-        if (unresolved[j] > tolerance * l1[j]) report.converged = false;
-    }
-    return total;
+    return detail::simpson_from_nodes(f, a, b, nodes, tolerance, fixed_panels == 0, report);
 }
 
 // Clenshaw-Curtis over [0, 1] of f: double -> Vec, doubling the intervals until the estimated
@@ -248,24 +259,30 @@ auto integrate_ring(Pair&& pair, const IntegrationSettings& settings, Integratio
         return integrate_simpson(pair, 0.0, pi, settings.tolerance, 0, report);
     int n = settings.fixed_azimuth_points > 0 ? (settings.fixed_azimuth_points + 1) / 2
                                               : detail::first_folded_intervals;
-    const auto first = pair(0.0), last = pair(pi);
-    auto sum = 0.5 * (first + last);
-    auto abs_sum = 0.5 * (magnitude(first) + magnitude(last));
+    using Vec = std::decay_t<decltype(pair(0.0))>;
+    std::vector<Vec> values(n + 1); // at delta = pi k / n
+    for (int k = 0; k <= n; ++k)
+        values[k] = pair(pi * k / n);
+    auto sum = 0.5 * (values[0] + values[n]);
+    auto abs_sum = 0.5 * (magnitude(values[0]) + magnitude(values[n]));
     for (int k = 1; k < n; ++k) {
-        const auto v = pair(pi * k / n);
-        sum = sum + v;
-        abs_sum = abs_sum + magnitude(v);
+        sum = sum + values[k];
+        abs_sum = abs_sum + magnitude(values[k]);
     }
     if (fixed) return (pi / n) * sum;
     detail::DoublingErrorEstimate error_of;
     while (true) {
+        std::vector<Vec> finer(2 * n + 1);
         auto added = zero_like(sum);
         auto abs_added = magnitude(added);
         for (int k = 0; k < n; ++k) {
-            const auto v = pair(pi * (k + 0.5) / n);
-            added = added + v;
-            abs_added = abs_added + magnitude(v);
+            finer[2 * k] = std::move(values[k]);
+            finer[2 * k + 1] = pair(pi * (k + 0.5) / n);
+            added = added + finer[2 * k + 1];
+            abs_added = abs_added + magnitude(finer[2 * k + 1]);
         }
+        finer[2 * n] = std::move(values[n]);
+        values = std::move(finer);
         const auto coarse = (pi / n) * sum;
         sum = sum + added;
         abs_sum = abs_sum + abs_added;
@@ -276,8 +293,11 @@ auto integrate_ring(Pair&& pair, const IntegrationSettings& settings, Integratio
                 ? detail::relative_change(coarse, fine, scale)
                 : detail::relative_change(coarse, fine, detail::with_floor((pi / n) * abs_sum));
         if (error_of(change) <= settings.tolerance) return fine;
+        // Adaptive Simpson takes over from the trapezoid's nodes: its n / 2 panels need no new
+        // solve, and it refines only where the trapezoid did not converge.
         if (2 * n >= detail::max_azimuth_points)
-            return integrate_simpson(pair, 0.0, pi, settings.tolerance, 0, report);
+            return detail::simpson_from_nodes(pair, 0.0, pi, values, settings.tolerance, true,
+                                              report);
     }
 }
 
