@@ -114,57 +114,6 @@ bool sign_change(double a, double b) {
     return (a <= 0.0 && b >= 0.0) || (a >= 0.0 && b <= 0.0);
 }
 
-// The brackets of the roots in one scan step [lo, hi], given R and dR/dphi at both ends. A sign
-// change is one bracket. Without one, two roots closer than the step (R touching zero between
-// the ends, as on the folds of the stalled branches) would be missed: where the slopes point to
-// an extremum between the ends that the cubic Hermite interpolant of R carries near or past zero,
-// R is evaluated at the interpolant's extremum, and a sign change there gives two brackets; else
-// the search narrows to the side the slope there points to, three evaluations at most.
-struct StepBrackets {
-    int count = 0;
-    Bracket bracket[2];
-};
-
-StepBrackets brackets_in_step(const PhiResidual& residual, double lo, double hi,
-                              PhiResidual::Value at_lo, PhiResidual::Value at_hi) {
-    if (sign_change(at_lo.residual, at_hi.residual))
-        return {1, {Bracket{lo, hi, at_lo.residual, at_hi.residual}, {}}};
-    const double sign = at_lo.residual > 0.0 ? 1.0 : -1.0; // R's sign at both ends
-    for (int evaluation = 0; evaluation < 3; ++evaluation) {
-        // An extremum towards zero lies between the ends only if the slopes point to it.
-        if (!(sign * at_lo.slope < 0.0 && sign * at_hi.slope > 0.0)) break;
-        // p(t) = r0 + h m0 t + c2 t^2 + c3 t^3 on t in [0, 1], h = hi - lo
-        const double h = hi - lo, r0 = at_lo.residual, r1 = at_hi.residual;
-        const double m0 = at_lo.slope, m1 = at_hi.slope;
-        const double c2 = 3.0 * (r1 - r0) - h * (2.0 * m0 + m1);
-        const double c3 = 2.0 * (r0 - r1) + h * (m0 + m1);
-        const auto slope_at = [&](double t) { return h * m0 + t * (2.0 * c2 + 3.0 * c3 * t); };
-        double t_lo = 0.0, t_hi = 1.0; // sign * p' < 0 at t_lo, > 0 at t_hi
-        for (int i = 0; i < 40; ++i) {
-            const double t = 0.5 * (t_lo + t_hi);
-            (sign * slope_at(t) < 0.0 ? t_lo : t_hi) = t;
-        }
-        const double t = 0.5 * (t_lo + t_hi);
-        const double lowest = sign * (r0 + t * (h * m0 + t * (c2 + t * c3)));
-        if (lowest > 0.25 * std::min(sign * r0, sign * r1)) break; // stays clear of zero
-        const double m = lo + t * h;
-        const auto at_m = residual(m);
-        if (sign_change(at_lo.residual, at_m.residual)) {
-            return {2,
-                    {Bracket{lo, m, at_lo.residual, at_m.residual},
-                     Bracket{m, hi, at_m.residual, at_hi.residual}}};
-        }
-        if (sign * at_m.slope < 0.0) {
-            lo = m;
-            at_lo = at_m;
-        } else {
-            hi = m;
-            at_hi = at_m;
-        }
-    }
-    return {};
-}
-
 } // namespace
 
 SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet::AtRadius& airfoil,
@@ -183,8 +132,8 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     const double phi0 = std::atan2(inflow.axial, inflow.tangential);
     // Inflows are bounded (J <= 20): no overflow for std::hypot to guard against, at its cost.
     const double speed = std::sqrt(speed_sq);
-    const auto at_phi0 = residual(phi0);
-    PhiResidual::Value previous[2] = {at_phi0, at_phi0};
+    double previous[2] = {residual(phi0).residual, 0.0};
+    previous[1] = previous[0];
     // sin and cos at the scan points, stepped by rotation through +-scan_step (the residual's
     // sign is all the scan needs; the roots are refined with sin and cos evaluated afresh)
     const double step_sin = std::sin(scan_step), step_cos = std::cos(scan_step);
@@ -204,18 +153,16 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             const double s = sin_at[side], c = cos_at[side];
             sin_at[side] = s * step_cos + direction * c * step_sin;
             cos_at[side] = c * step_cos - direction * s * step_sin;
-            const auto at_b = residual(b, sin_at[side], cos_at[side]);
-            const auto at_a = previous[side];
-            previous[side] = at_b;
-            const auto brackets = a < b ? brackets_in_step(residual, a, b, at_a, at_b)
-                                        : brackets_in_step(residual, b, a, at_b, at_a);
-            for (int i = 0; i < brackets.count; ++i) {
-                const Root root = refine_root(residual, brackets.bracket[i]);
-                const auto at_root = residual(root.phi);
-                if (!residual.valid(at_root)) continue;
-                if (!found || std::abs(root.phi - phi0) < std::abs(found->root.phi - phi0))
-                    found = Candidate{root, at_root.lambda_p};
-            }
+            const double rb = residual(b, sin_at[side], cos_at[side]).residual;
+            const double ra = previous[side];
+            previous[side] = rb;
+            if (!sign_change(ra, rb)) continue;
+            const Root root =
+                refine_root(residual, a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra});
+            const auto at_root = residual(root.phi);
+            if (!residual.valid(at_root)) continue;
+            if (!found || std::abs(root.phi - phi0) < std::abs(found->root.phi - phi0))
+                found = Candidate{root, at_root.lambda_p};
         }
         if (found) {
             return {residual.state(found->root.phi, found->lambda_p),

@@ -13,8 +13,7 @@
 // Rule for several solutions (reading notes): the solution taken is the one whose phi lies
 // nearest to the undisturbed inflow angle phi0 = atan2(lambda_x, lambda_t), i.e. the least
 // induced state, found by stepping outwards from phi0 in 1 deg steps on both sides (the + side
-// first at equal distance). Two solutions closer to each other than the step, where R touches
-// zero between two scan points, are found from the slopes at the step's ends (brackets_in_step).
+// first at equal distance). Solutions closer to each other than the step are not resolved.
 //
 // In each bracket so found, Newton's method on R(phi) (dR/dphi from the polar slopes and dF/dphi
 // of appendix A) converges to the root; a step that would leave the bracket is replaced by

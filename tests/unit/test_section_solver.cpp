@@ -120,38 +120,3 @@ BOOST_AUTO_TEST_CASE(a_section_moving_with_the_cross_flow_has_no_flow) {
     BOOST_TEST(p.steady({1.5, 0.0, 0.5 * pi, 0.0}, options).converged());
     BOOST_TEST(test::bundled_case("beaver").steady({3.0, 0.0, 0.5 * pi, 0.0}, options).converged());
 }
-
-// Two solutions closer than the scan's 1 deg step (R touching zero between two scan points, on
-// the fold of a stalled branch) are found: near static thrust the stalled sections of the APC
-// 10x7 SF pick the nearest solution at every radius, where the branch nearest phi0 was missed at
-// scattered radii and the one 3 deg further taken (thrust coefficient doubled there), which made
-// the radial integrand spike and no quadrature converge to it.
-BOOST_AUTO_TEST_CASE(two_solutions_within_one_scan_step_are_found) {
-    const auto& p = test::bundled_case("apc10x7sf");
-    const OperatingPoint op{0.0045, 12.568 * test::deg, 0.0, 0.0};
-    for (int i = 0; i <= 55; ++i) {
-        const double x = 0.86 + 0.001 * i;
-        const auto g = p.section_geometry(x, op.pitch_rad);
-        const auto airfoil = p.airfoil_at(x);
-        const auto in = Propeller::inflow(op, x, 0.0);
-        const auto sol = solve_section(g, airfoil, in);
-        const auto roots = scanned_solutions(g, airfoil, in);
-        const double phi0 = std::atan2(in.axial, in.tangential);
-        double nearest = 10.0;
-        for (const double r : roots)
-            nearest = std::min(nearest, angular_distance(r, phi0));
-        BOOST_TEST_CONTEXT("x " << x << ", " << roots.size() << " solutions") {
-            BOOST_TEST(angular_distance(sol.equations.phi, phi0) <=
-                       nearest + 2.0 * pi / 18000 + 1e-9);
-        }
-    }
-    // The disk integral at the default tolerance then agrees with the converged reference (the
-    // thesis's adaptive Simpson at 1e-9) within the tolerance: it was 0.37 % off in thrust.
-    SteadyOptions reference;
-    reference.integration.tolerance = 1e-9;
-    reference.integration.radial_rule = RadialRule::adaptive_simpson;
-    const auto exact = p.steady(op, reference).coefficients;
-    const auto value = p.steady(op).coefficients;
-    for (const int j : {0, 3})
-        BOOST_TEST(std::abs(value[j] - exact[j]) <= 1e-5 * std::abs(exact[0]));
-}
