@@ -23,6 +23,7 @@
 #include <fstream>
 #include <functional>
 #include <random>
+#include <span>
 #include <string>
 #include <thread>
 #include <vector>
@@ -287,6 +288,21 @@ int main(int argc, char** argv) {
                           .real();
     });
     const double per_added_frequency = (direct_unsteady_both_7 - direct_unsteady_both) / 6.0;
+    // The same at tolerance 1e-4, the accuracy the faster-direct-evaluation issue asks of the
+    // unsteady derivatives (and the default grid's unsteadyTolerance is looser still).
+    SteadyOptions unsteady_accuracy;
+    unsteady_accuracy.integration.tolerance = 1e-4;
+    const auto unsteady_both_at = [&](std::span<const double> frequencies) {
+        return time_median(5, 1, [&] {
+            sink =
+                sink + unsteady_derivatives(prop, inclined, both, frequencies, unsteady_accuracy)[0]
+                           .derivatives[0][2]
+                           .real();
+        });
+    };
+    const double direct_unsteady_both_1e4 = unsteady_both_at(one_freq);
+    const double per_added_frequency_1e4 =
+        (unsteady_both_at(seven_freq) - direct_unsteady_both_1e4) / 6.0;
     const long sections_inclined = prop.steady(inclined, defaults).counts.sections;
 
     // 6. Table error against direct evaluation at random points of the domain (of the table, or
@@ -382,7 +398,9 @@ int main(int argc, char** argv) {
             "\"batch_lookups_per_s\": %.4g, \"direct_steady_axial_us\": %.1f, "
             "\"direct_steady_inclined_us\": %.1f, "
             "\"direct_unsteady_us\": %.1f, \"direct_unsteady_both_us\": %.1f, "
-            "\"direct_unsteady_per_added_frequency_us\": %.1f, \"speedup_steady\": %.4g, "
+            "\"direct_unsteady_per_added_frequency_us\": %.1f, "
+            "\"direct_unsteady_both_tol_1e4_us\": %.1f, "
+            "\"direct_unsteady_per_added_frequency_tol_1e4_us\": %.1f, \"speedup_steady\": %.4g, "
             "\"table_rel_rms_error\": "
             "%.4g, "
             "\"table_rel_max_error\": %.4g, \"table_rel_rms_error_stalled\": %.4g, "
@@ -394,7 +412,8 @@ int main(int argc, char** argv) {
             steady_lookup * 1e9, steady_lookup_angles * 1e9, hinted * 1e9, unsteady_lookup * 1e9,
             unsteady_both * 1e9, v2 ? 2 : 1, attached_rms_worst, attached_max_worst, table_points,
             table_bytes, 1.0 / batch, direct_axial * 1e6, direct_inclined * 1e6,
-            direct_unsteady * 1e6, direct_unsteady_both * 1e6, per_added_frequency * 1e6, speedup,
+            direct_unsteady * 1e6, direct_unsteady_both * 1e6, per_added_frequency * 1e6,
+            direct_unsteady_both_1e4 * 1e6, per_added_frequency_1e4 * 1e6, speedup,
             attached_rms_worst, attached_max_worst, stalled_rms_worst, attached_errors.n,
             stalled_errors.n, sections_inclined, generate_1, generate_2, cpu_model().c_str(),
             std::thread::hardware_concurrency(), table_path.c_str(), case_path.c_str());
@@ -415,6 +434,8 @@ int main(int argc, char** argv) {
         std::printf("direct unsteady, alpha 10 deg     %10.1f us\n", direct_unsteady * 1e6);
         std::printf("  both derivatives, one frequency %10.1f us; each added frequency %.1f us\n",
                     direct_unsteady_both * 1e6, per_added_frequency * 1e6);
+        std::printf("  the same at tolerance 1e-4      %10.1f us; each added frequency %.1f us\n",
+                    direct_unsteady_both_1e4 * 1e6, per_added_frequency_1e4 * 1e6);
         std::printf("speed-up (direct inclined/lookup) %10.3g\n", speedup);
         std::printf("table error vs direct, relative to each component's range (CFx CFy CFz CMx "
                     "CMy CMz):\n");
