@@ -120,3 +120,20 @@ BOOST_AUTO_TEST_CASE(a_section_moving_with_the_cross_flow_has_no_flow) {
     BOOST_TEST(p.steady({1.5, 0.0, 0.5 * pi, 0.0}, options).converged());
     BOOST_TEST(test::bundled_case("beaver").steady({3.0, 0.0, 0.5 * pi, 0.0}, options).converged());
 }
+
+// Inside a 1 deg bracket the residual is smooth (the polars are C2 splines), so Newton converges
+// without bisection. It used to iterate to a step of 1e-14: an iterate an ulp past the root became
+// a bracket end, every later step landed on it and was bisected down to 1e-15 (829 of 2662
+// sections of this point marked fallback, 30 % of all residual evaluations).
+BOOST_AUTO_TEST_CASE(newton_needs_no_bisection) {
+    const Propeller& p = test::bundled_case("thesis_listing31");
+    for (const double J : {1.1, 1.6, 2.5}) {
+        for (const double alpha_deg : {0.0, 10.0}) {
+            const auto r = p.steady({J, 30.0 * test::deg, alpha_deg * test::deg, 0.0});
+            BOOST_TEST_CONTEXT("J " << J << " alpha " << alpha_deg) {
+                BOOST_TEST(r.counts.failed == 0);
+                BOOST_TEST(r.counts.fallback == 0); // the rest: Newton, and the tip (no flow)
+            }
+        }
+    }
+}
