@@ -17,7 +17,9 @@ add_custom_target(bench
                   DEPENDS propload_bench ${bench_table} USES_TERMINAL)
 
 # propload_model_accuracy: the direct model against its converged reference at random points of
-# every bundled case (`cmake --build build --target model_accuracy`, about 10 minutes on 2 cores).
+# every bundled case (`cmake --build build --target model_accuracy`): the default 100 points per
+# case take over an hour on 2 cores, `--points 40` about 35 minutes, most of it the reference at a
+# few stalled points.
 add_executable(propload_model_accuracy model_accuracy.cpp)
 target_link_libraries(propload_model_accuracy PRIVATE propload_io)
 target_include_directories(propload_model_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/generator)
