@@ -17,25 +17,6 @@ namespace {
 constexpr double pi = std::numbers::pi;
 using Complex = std::complex<double>;
 
-// d lambda_x / d theta and d lambda_t / d theta (appendices B and C, from eqs. 2.45-2.46), with
-// the sines and cosines of the operating point's angles taken once.
-class InflowDerivative {
-  public:
-    explicit InflowDerivative(const OperatingPoint& op)
-        : lambda_(op.advance_ratio / pi), ca_(std::cos(op.alpha_rad)), sa_(std::sin(op.alpha_rad)),
-          cb_(std::cos(op.beta_rad)), sb_(std::sin(op.beta_rad)) {}
-
-    // At azimuth gamma, given by its sine and cosine.
-    SectionInflow operator()(InflowAngle wrt, double sin_gamma, double cos_gamma) const {
-        if (wrt == InflowAngle::alpha)
-            return {-lambda_ * cb_ * sa_, -lambda_ * cb_ * ca_ * cos_gamma};
-        return {-lambda_ * sb_ * ca_, lambda_ * (cb_ * sin_gamma + sb_ * sa_ * cos_gamma)};
-    }
-
-  private:
-    double lambda_, ca_, sa_, cb_, sb_;
-};
-
 // One solved section at one frequency: the elemental dCT and dCQ (eqs. 2.67-2.68) per unit
 // d lambda_x and per unit d lambda_t. They are linear in the inflow derivative, so the loads of
 // every azimuth and angle that share the steady solution follow by combination.
@@ -131,7 +112,6 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
 
     const InflowField inflow_field(op);
     const Azimuth cross_flow = Azimuth::of(inflow_field.cross_flow_azimuth());
-    const InflowDerivative inflow_derivative(op);
     const auto linearise = [&](const SectionGeometry& g, const SectionSolution& solution) {
         const SectionLinearisation section(g, solution.equations);
         std::vector<FrequencyResponse> per_frequency;
@@ -148,7 +128,9 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
         for (const Azimuth& azimuth : azimuths) {
             const double s = azimuth.sin, c = azimuth.cos;
             for (std::size_t a = 0; a < na; ++a) {
-                const auto d_inflow = inflow_derivative(angles[a], s, c);
+                const auto d_inflow = angles[a] == InflowAngle::alpha
+                                          ? inflow_field.derivative_wrt_alpha(s, c)
+                                          : inflow_field.derivative_wrt_beta(s, c);
                 for (std::size_t f = 0; f < nf; ++f) {
                     const auto d = per_frequency[f].load_derivative(d_inflow, s, c);
                     for (std::size_t j = 0; j < load_component_count; ++j)
