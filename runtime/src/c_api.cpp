@@ -235,10 +235,9 @@ unsigned propload_rt_steady_batch(const propload_rt_table* t, size_t n, const do
                                   double* coeff, unsigned* flags) {
     if (!J || !pitch || !alpha || !beta || !coeff) return PROPLOAD_RT_NO_TABLE;
     unsigned all = 0;
-    unsigned hints[4] = {0, 0, 0, 0};
     for (size_t i = 0; i < n; ++i) {
         const unsigned f =
-            steady_lookup(t, hints, J[i], pitch[i], alpha[i], beta[i], coeff + 6 * i);
+            steady_lookup(t, nullptr, J[i], pitch[i], alpha[i], beta[i], coeff + 6 * i);
         if (flags) flags[i] = f;
         all |= f;
     }
@@ -251,13 +250,12 @@ unsigned propload_rt_steady_velocity_batch(const propload_rt_table* t, size_t n,
                                            double diameter, double* coeff, unsigned* flags) {
     if (!pitch || !u || !v || !w || !rev_per_s || !coeff) return PROPLOAD_RT_NO_TABLE;
     unsigned all = 0;
-    unsigned hints[4] = {0, 0, 0, 0};
     const LookupTable* table = t ? t->set.get(TableKind::steady) : nullptr; // taken once
     for (size_t i = 0; i < n; ++i) {
         double* c = coeff + 6 * i;
         unsigned f = PROPLOAD_RT_NO_TABLE;
         if (table)
-            f = velocity_lookup_in(t, *table, hints, pitch[i], u[i], v[i], w[i], rev_per_s[i],
+            f = velocity_lookup_in(t, *table, nullptr, pitch[i], u[i], v[i], w[i], rev_per_s[i],
                                    diameter, c);
         else
             fill_nan(c, 6);

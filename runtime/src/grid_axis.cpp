@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace propload::rt {
 
@@ -28,34 +29,73 @@ std::string axis_problem(const std::vector<double>& b) {
 GridAxis::GridAxis(std::vector<double> breakpoints) : breakpoints_(std::move(breakpoints)) {
     const std::size_t n = breakpoints_.size();
     for (std::size_t i = 0; i + 1 < n; ++i)
-        inverse_width_.push_back(1.0 / (breakpoints_[i + 1] - breakpoints_[i]));
+        cells_.push_back(
+            {breakpoints_[i], breakpoints_[i + 1], 1.0 / (breakpoints_[i + 1] - breakpoints_[i])});
     if (n < 2) return;
-    step_ = (breakpoints_.back() - breakpoints_.front()) / static_cast<double>(n - 1);
-    inverse_step_ = 1.0 / step_;
-    uniform_ = true;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double expected = breakpoints_.front() + step_ * static_cast<double>(i);
-        if (std::abs(breakpoints_[i] - expected) > 1e-12 * (std::abs(expected) + step_))
-            uniform_ = false;
-    }
-    if (uniform_) return;
+    inside_low_ = breakpoints_.front();
+    inside_high_ = breakpoints_.back();
     const double span = breakpoints_.back() - breakpoints_.front();
+    const double step = span / static_cast<double>(n - 1);
+    uniform_ = true;
     double narrowest = span;
-    for (std::size_t i = 0; i + 1 < n; ++i)
-        narrowest = std::min(narrowest, breakpoints_[i + 1] - breakpoints_[i]);
-    const double buckets = std::ceil(span / narrowest);
-    if (!(buckets <= static_cast<double>(max_index_buckets))) return; // bisection instead
-    const auto count = static_cast<std::size_t>(buckets);
-    step_ = span / static_cast<double>(count);
-    inverse_step_ = 1.0 / step_;
-    bucket_cell_.resize(count);
-    unsigned cell = 0;
-    for (std::size_t k = 0; k < count; ++k) {
-        const double left = breakpoints_.front() + step_ * static_cast<double>(k);
-        while (cell + 2 < n && breakpoints_[cell + 1] <= left)
-            ++cell;
-        bucket_cell_[k] = cell;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double expected = breakpoints_.front() + step * static_cast<double>(i);
+        if (std::abs(breakpoints_[i] - expected) > 1e-12 * (std::abs(expected) + step))
+            uniform_ = false;
+        if (i + 1 < n) narrowest = std::min(narrowest, breakpoints_[i + 1] - breakpoints_[i]);
     }
+    // Buckets no wider than the narrowest cell; where round-off still puts two breakpoints in
+    // one bucket, twice as many. Beyond max_index_buckets, bisection instead.
+    for (double count = std::ceil(span / narrowest) + 1.0;
+         count <= static_cast<double>(max_index_buckets); count *= 2.0) {
+        if (build_index_map(static_cast<std::size_t>(count))) return;
+    }
+}
+
+bool GridAxis::build_index_map(std::size_t count) {
+    inverse_bucket_width_ =
+        static_cast<double>(count) / (breakpoints_.back() - breakpoints_.front());
+    last_bucket_ = static_cast<double>(count - 1);
+    buckets_.assign(count, {std::numeric_limits<double>::infinity(), 0u});
+    for (std::size_t j = 1; j + 1 < breakpoints_.size(); ++j) {
+        Bucket& bucket = buckets_[bucket_of(breakpoints_[j])];
+        if (bucket.breakpoint != std::numeric_limits<double>::infinity()) {
+            buckets_.clear();
+            return false;
+        }
+        bucket.breakpoint = breakpoints_[j];
+    }
+    unsigned before = 0;
+    for (Bucket& bucket : buckets_) {
+        bucket.cells_before = before;
+        if (bucket.breakpoint != std::numeric_limits<double>::infinity()) ++before;
+    }
+    return true;
+}
+
+CellPosition GridAxis::locate_outside(double x, bool extrapolate, unsigned* hint) const {
+    if (x != x) return {0, x, 4u}; // NaN
+    if (breakpoints_.size() == 1)
+        return {0, 0.0, x < breakpoints_[0] ? 1u : x > breakpoints_[0] ? 2u : 0u};
+    const unsigned last_cell = static_cast<unsigned>(cells_.size() - 1);
+    if (x == breakpoints_.back()) { // the last breakpoint: its value bit for bit
+        if (hint) *hint = last_cell;
+        return {last_cell, 1.0, 0u};
+    }
+    const bool below = x < breakpoints_.front();
+    const unsigned i = below ? 0u : last_cell;
+    if (hint) *hint = i;
+    const double t = extrapolate ? (x - cells_[i].low) * cells_[i].inverse_width
+                     : below     ? 0.0
+                                 : 1.0;
+    return {i, t, below ? 1u : 2u};
+}
+
+unsigned GridAxis::comparisons_to_locate(double x) const {
+    if (index_mapped()) return 1;
+    unsigned count = 0;
+    bisect(x, nullptr, &count);
+    return count;
 }
 
 unsigned GridAxis::bisect(double x, unsigned* hint, unsigned* comparisons) const {

@@ -1,10 +1,14 @@
 #pragma once
 // One axis of a lookup table: strictly increasing breakpoints, and the cell that holds a query.
-// A uniform axis is located by arithmetic. A non-uniform one by an index map: buckets of equal
-// width, no wider than the narrowest cell, each holding the cell of its left end, so that the
-// bucket of x and at most two comparisons give the cell (O(1), as on a uniform axis). Only an
-// axis whose map would exceed max_index_buckets falls back to a hint check and a binary search
-// (at most ceil(log2 n) + 3 comparisons). No allocation after construction.
+// An axis is located through an index map: buckets of equal width, each holding at most one
+// interior breakpoint. The bucket of x is computed with the same arithmetic when the map is
+// built and at a lookup, and that arithmetic is monotonic in x, so every breakpoint of an
+// earlier bucket is below x and every one of a later bucket above it: the bucket's count of
+// the breakpoints before it and one comparison with its own breakpoint give the cell exactly,
+// O(1) and without a branch, round-off included. Only an axis whose map would exceed
+// max_index_buckets falls back to a hint check and a binary search (at most ceil(log2 n) + 3
+// comparisons). No allocation after construction.
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -29,69 +33,77 @@ class GridAxis {
     explicit GridAxis(std::vector<double> breakpoints); // precondition: axis_problem is empty
 
     inline CellPosition locate(double x, bool extrapolate, unsigned* hint) const;
+    // Whether x lies in [first breakpoint, last breakpoint) (false for NaN, and on an axis of a
+    // single breakpoint): then locate_inside gives locate's answer without its tests for NaN,
+    // range and extrapolation (the hot path of a lookup).
+    bool holds(double x) const { return x >= inside_low_ && x < inside_high_; }
+    inline CellPosition locate_inside(double x, unsigned* hint) const;
 
-    // The breakpoint comparisons the search for x makes (without a hint): 2 at most on a uniform
-    // or index-mapped axis, and at most ceil(log2(n)) + 2 on any other; the test of the bound
-    // uses it.
-    unsigned comparisons_to_locate(double x) const {
-        unsigned count = 0;
-        search(x, nullptr, &count);
-        return count;
-    }
+    // The breakpoint comparisons the search for x makes (without a hint): 1 on an index-mapped
+    // axis, and at most ceil(log2(n)) + 2 on any other; the test of the bound uses it.
+    unsigned comparisons_to_locate(double x) const;
 
     const std::vector<double>& breakpoints() const { return breakpoints_; }
     std::size_t size() const { return breakpoints_.size(); }
     bool uniform() const { return uniform_; }
-    bool index_mapped() const { return !bucket_cell_.empty(); }
+    bool index_mapped() const { return !buckets_.empty(); }
 
-    static constexpr std::size_t max_index_buckets = std::size_t{1} << 20;
+    static constexpr std::size_t max_index_buckets = std::size_t{1} << 18;
 
   private:
-    inline unsigned search(double x, unsigned* hint, unsigned* comparisons = nullptr) const;
+    struct Bucket {
+        double breakpoint;     // the interior breakpoint in the bucket, or +infinity
+        unsigned cells_before; // interior breakpoints in the buckets before it
+    };
+    struct Cell {
+        double low, high;     // its breakpoints
+        double inverse_width; // 1 / (high - low): no division in a lookup
+    };
+    inline unsigned bucket_of(double x) const;
     unsigned bisect(double x, unsigned* hint, unsigned* comparisons) const;
+    CellPosition locate_outside(double x, bool extrapolate, unsigned* hint) const;
+    bool build_index_map(std::size_t count);
+
     std::vector<double> breakpoints_;
-    std::vector<double> inverse_width_; // 1 / (b[i+1] - b[i]) per cell: no division in a lookup
+    std::vector<Cell> cells_;
     bool uniform_ = false;
-    double step_ = 0.0, inverse_step_ = 0.0; // of the breakpoints (uniform) or of the buckets
-    std::vector<unsigned> bucket_cell_;      // cell holding each bucket's left end
+    double inverse_bucket_width_ = 0.0;
+    double last_bucket_ = 0.0; // the index of the last bucket
+    std::vector<Bucket> buckets_;
+    double inside_low_ = 1.0, inside_high_ = 0.0; // [first, last) breakpoint; empty for one
 };
 
 // Inline: the hot path of every lookup.
 CellPosition GridAxis::locate(double x, bool extrapolate, unsigned* hint) const {
-    if (x != x) return {0, x, 4u}; // NaN
-    if (breakpoints_.size() == 1)
-        return {0, 0.0, x < breakpoints_[0] ? 1u : x > breakpoints_[0] ? 2u : 0u};
-    const unsigned flags = x < breakpoints_.front() ? 1u : x > breakpoints_.back() ? 2u : 0u;
-    const unsigned i = search(x, hint);
-    if (hint) *hint = i;
-    // At the upper breakpoint exactly 1, so that a node's value comes back bit for bit.
-    double t = x == breakpoints_[i + 1] ? 1.0 : (x - breakpoints_[i]) * inverse_width_[i];
-    if (!extrapolate) t = t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t;
-    return {i, t, flags};
+    if (holds(x)) return locate_inside(x, hint);
+    return locate_outside(x, extrapolate, hint);
 }
 
-unsigned GridAxis::search(double x, unsigned* hint, unsigned* comparisons) const {
-    if (!uniform_ && bucket_cell_.empty()) return bisect(x, hint, comparisons);
-    const unsigned last_cell = static_cast<unsigned>(breakpoints_.size() - 2);
-    const double c = (x - breakpoints_.front()) * inverse_step_;
-    const unsigned last = uniform_ ? last_cell : static_cast<unsigned>(bucket_cell_.size() - 1);
-    // Written so that no NaN or out-of-range value reaches the cast, which truncates: the floor
-    // of a positive c, without a call to floor (no rounding instruction in baseline x86-64).
-    const unsigned k = c >= static_cast<double>(last) ? last
-                       : c > 0.0                      ? static_cast<unsigned>(c)
-                                                      : 0u;
-    unsigned cell = uniform_ ? k : bucket_cell_[k];
-    // A bucket holds at most one breakpoint, and round-off may put x one bucket off: step to the
-    // cell that really holds x.
-    unsigned count = 1;
-    if (cell < last_cell && x >= breakpoints_[cell + 1]) {
-        ++cell;
+unsigned GridAxis::bucket_of(double x) const {
+    // x from the first breakpoint to the last (no NaN, c >= 0): the truncation is the floor,
+    // without a call to floor (no rounding instruction in baseline x86-64) and without a branch.
+    const double c = (x - inside_low_) * inverse_bucket_width_;
+    return static_cast<unsigned>(std::min(c, last_bucket_));
+}
+
+CellPosition GridAxis::locate_inside(double x, unsigned* hint) const {
+    unsigned i;
+    // A time-stepping loop: the cell of the previous lookup, whose bounds load before x is
+    // known; tested in one branch, which random queries predict as failing.
+    const Cell& hinted = cells_[hint ? std::min<std::size_t>(*hint, cells_.size() - 1) : 0];
+    if (hint && ((x >= hinted.low) & (x < hinted.high))) {
+        i = static_cast<unsigned>(&hinted - cells_.data());
+    } else if (buckets_.empty()) {
+        i = bisect(x, nullptr, nullptr);
     } else {
-        ++count;
-        if (cell > 0 && x < breakpoints_[cell]) --cell;
+        const Bucket& bucket = buckets_[bucket_of(x)];
+        i = bucket.cells_before + static_cast<unsigned>(x >= bucket.breakpoint);
     }
-    if (comparisons) *comparisons = count;
-    return cell;
+    if (hint) *hint = i;
+    // Below the last breakpoint: t < 1 but for round-off, and exactly 0 at a breakpoint, so
+    // that a node's value comes back bit for bit.
+    const Cell& cell = cells_[i];
+    return {i, (x - cell.low) * cell.inverse_width, 0u};
 }
 
 } // namespace propload::rt

@@ -32,9 +32,10 @@ inline bool corner_flagged(const LookupTable& t, std::size_t base, const std::si
 // The values at the cell's corners on axes A.. D-1 (those before A fixed by v), blended.
 template <std::size_t A, std::size_t D, std::size_t C>
 inline void blend_from(const double* v, const std::size_t* offset, const double* u, double* out) {
-    if constexpr (A == D) {
+    if constexpr (A + 1 == D) { // the last axis straight from the table, no copy
+        const double* upper = v + offset[A];
         for (std::size_t c = 0; c < C; ++c)
-            out[c] = v[c];
+            out[c] = (1.0 - u[A]) * v[c] + u[A] * upper[c];
     } else {
         double lower[C], upper[C];
         blend_from<A + 1, D, C>(v, offset, u, lower);
@@ -48,16 +49,25 @@ template <std::size_t D, std::size_t C>
 inline unsigned interpolate(const LookupTable& t, const double* x, double* out, bool extrapolate,
                             unsigned* hints) {
     CellPosition p[D];
-    unsigned flags = 0, nan = 0;
-    for (std::size_t a = 0; a < D; ++a) {
-        p[a] = t.axes[a].locate(x[a], extrapolate, hints ? hints + a : nullptr);
-        flags |= p[a].flags << (3 * a);
-        nan |= p[a].flags & 4u;
-    }
-    if (nan) {
-        for (std::size_t c = 0; c < C; ++c)
-            out[c] = std::numeric_limits<double>::quiet_NaN();
-        return flags;
+    unsigned flags = 0;
+    bool inside = true; // the common case: no axis needs its range, NaN or extrapolation tests
+    for (std::size_t a = 0; a < D; ++a)
+        inside &= t.axes[a].holds(x[a]);
+    if (inside) {
+        for (std::size_t a = 0; a < D; ++a)
+            p[a] = t.axes[a].locate_inside(x[a], hints ? hints + a : nullptr);
+    } else {
+        unsigned nan = 0;
+        for (std::size_t a = 0; a < D; ++a) {
+            p[a] = t.axes[a].locate(x[a], extrapolate, hints ? hints + a : nullptr);
+            flags |= p[a].flags << (3 * a);
+            nan |= p[a].flags & 4u;
+        }
+        if (nan) {
+            for (std::size_t c = 0; c < C; ++c)
+                out[c] = std::numeric_limits<double>::quiet_NaN();
+            return flags;
+        }
     }
     std::size_t base = 0, stride = 1, step[D];
     double u[D];

@@ -23,22 +23,25 @@ struct WindDirection {
 inline WindDirection wind_of_velocity(double u, double v, double w, double inverse_nd) {
     WindDirection d;
     d.j_axial = u * inverse_nd;
-    const double vy = v * inverse_nd, vz = w * inverse_nd;
-    d.j_cross = std::sqrt(vy * vy + vz * vz);
-    if (d.j_cross > 0.0 && d.j_cross <= std::numeric_limits<double>::max()) {
-        const double inverse = 1.0 / d.j_cross;
-        d.ey = vy * inverse;
-        d.ez = vz * inverse;
-    } else if (d.j_cross > 0.0) {
+    // The cross-flow speed before the scaling, so that its square root runs beside the division
+    // that gave inverse_nd (the lookup's longest chain of dependent instructions).
+    const double cross = std::sqrt(v * v + w * w);
+    d.j_cross = cross * inverse_nd;
+    if (cross > 0.0 && cross <= std::numeric_limits<double>::max()) {
+        const double inverse = 1.0 / cross;
+        d.ey = v * inverse;
+        d.ez = w * inverse;
+    } else if (cross > 0.0) {
         // An infinite cross-flow (or squares that overflow): its direction from the components
         // scaled by the larger, the infinite ones as +-1 (inf / inf would be NaN).
-        const double larger = std::max(std::abs(vy), std::abs(vz));
+        const double larger = std::max(std::abs(v), std::abs(w));
         const auto unit = [larger](double c) {
             return std::isinf(larger) ? (std::isinf(c) ? std::copysign(1.0, c) : 0.0) : c / larger;
         };
-        const double y = unit(vy), z = unit(vz), length = std::sqrt(y * y + z * z);
+        const double y = unit(v), z = unit(w), length = std::sqrt(y * y + z * z);
         d.ey = y / length;
         d.ez = z / length;
+        if (!std::isinf(larger)) d.j_cross = larger * length * inverse_nd;
     }
     return d;
 }

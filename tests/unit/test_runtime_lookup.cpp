@@ -276,3 +276,59 @@ BOOST_AUTO_TEST_CASE(bounded_work_per_axis) {
                    (i + 1 == uniform.size() ? 1.0 : 0.0));
     }
 }
+
+BOOST_AUTO_TEST_CASE(index_map_finds_the_cell_holding_the_query_beside_every_breakpoint) {
+    // The cell must satisfy b[i] <= x < b[i+1] (the last cell holds the last breakpoint) at each
+    // breakpoint, at the doubles next to it on either side (where round-off in the bucket's
+    // arithmetic could put x one bucket off), and at random points; a stale hint changes
+    // nothing. Axes: uniform with steps that are not binary fractions, geometric (all of them
+    // index-mapped), and random widths over six decades (too many buckets: bisection).
+    std::mt19937 rng(11);
+    std::vector<std::vector<double>> cases;
+    for (const double step : {0.1, 0.7, 1.0 / 3.0}) {
+        std::vector<double> b;
+        for (int i = 0; i < 200; ++i)
+            b.push_back(-3.0 + step * i);
+        cases.push_back(b);
+    }
+    std::vector<double> geometric{1.0};
+    for (int i = 0; i < 60; ++i)
+        geometric.push_back(geometric.back() * 1.05);
+    cases.push_back(geometric);
+    std::vector<double> random{0.0};
+    std::uniform_real_distribution<double> decades(-6.0, 0.0);
+    for (int i = 0; i < 300; ++i)
+        random.push_back(random.back() + std::pow(10.0, decades(rng)));
+    cases.push_back(random);
+    for (const auto& b : cases) {
+        BOOST_REQUIRE(rt::axis_problem(b).empty());
+        const rt::GridAxis axis(b);
+        BOOST_TEST(axis.index_mapped() == (&b != &cases.back()));
+        std::vector<double> queries;
+        for (const double x : b) {
+            queries.push_back(x);
+            queries.push_back(std::nextafter(x, -INFINITY));
+            queries.push_back(std::nextafter(x, INFINITY));
+        }
+        std::uniform_real_distribution<double> anywhere(b.front(), b.back());
+        for (int k = 0; k < 2000; ++k)
+            queries.push_back(anywhere(rng));
+        std::uniform_int_distribution<unsigned> any_cell(0, 2 * static_cast<unsigned>(b.size()));
+        for (const double x : queries) {
+            if (x < b.front() || x > b.back()) continue;
+            const auto cell = axis.locate(x, false, nullptr);
+            const std::size_t i = cell.index;
+            BOOST_TEST_REQUIRE(i + 1 < b.size());
+            const bool holds = b[i] <= x && (x < b[i + 1] || (i + 2 == b.size() && x == b[i + 1]));
+            BOOST_TEST(holds, "x = " << x << " located in [" << b[i] << ", " << b[i + 1] << ")");
+            BOOST_TEST(cell.flags == 0u);
+            if (x == b[i]) BOOST_TEST(cell.fraction == 0.0);
+            if (x == b.back()) BOOST_TEST(cell.fraction == 1.0);
+            unsigned hint = any_cell(rng);
+            const auto hinted = axis.locate(x, false, &hint);
+            BOOST_TEST(hinted.index == cell.index);
+            BOOST_TEST(hinted.fraction == cell.fraction);
+            BOOST_TEST(hint == cell.index);
+        }
+    }
+}
