@@ -45,45 +45,58 @@ inline void blend_from(const double* v, const std::size_t* offset, const double*
     }
 }
 
+// The cell's corners blended, and whether one of non-zero weight is flagged.
 template <std::size_t D, std::size_t C>
-inline unsigned interpolate(const LookupTable& t, const double* x, double* out, bool extrapolate,
-                            unsigned* hints) {
-    CellPosition p[D];
-    unsigned flags = 0;
-    bool inside = true; // the common case: no axis needs its range, NaN or extrapolation tests
-    for (std::size_t a = 0; a < D; ++a)
-        inside &= t.axes[a].holds(x[a]);
-    if (inside) {
-        for (std::size_t a = 0; a < D; ++a)
-            p[a] = t.axes[a].locate_inside(x[a], hints ? hints + a : nullptr);
-    } else {
-        unsigned nan = 0;
-        for (std::size_t a = 0; a < D; ++a) {
-            p[a] = t.axes[a].locate(x[a], extrapolate, hints ? hints + a : nullptr);
-            flags |= p[a].flags << (3 * a);
-            nan |= p[a].flags & 4u;
-        }
-        if (nan) {
-            for (std::size_t c = 0; c < C; ++c)
-                out[c] = std::numeric_limits<double>::quiet_NaN();
-            return flags;
-        }
-    }
+inline unsigned blend_cell(const LookupTable& t, const CellPosition* p, double* out) {
     std::size_t base = 0, stride = 1, step[D];
     double u[D];
     for (std::size_t a = D; a-- > 0;) {
+        const std::size_t size = t.axes[a].size();
         base += p[a].index * stride;
-        step[a] = t.axes[a].size() > 1 ? stride : 0; // a single breakpoint: fraction 0
+        step[a] = size > 1 ? stride : 0; // a single breakpoint: fraction 0
         u[a] = p[a].fraction;
-        stride *= t.axes[a].size();
+        stride *= size;
     }
     std::size_t offset[D];
     for (std::size_t a = 0; a < D; ++a)
         offset[a] = step[a] * C;
     blend_from<0, D, C>(t.values.data() + base * C, offset, u, out);
     if ((t.clean_cells.empty() || !t.clean_cells[base]) && corner_flagged<D>(t, base, step, u))
-        flags |= PROPLOAD_RT_FLAGGED_POINT;
-    return flags;
+        return PROPLOAD_RT_FLAGGED_POINT;
+    return 0;
+}
+
+// A query with a coordinate outside its axis, or NaN: out of line, so that the common case
+// stays small.
+template <std::size_t D, std::size_t C>
+[[gnu::noinline]] unsigned interpolate_outside(const LookupTable& t, const double* x, double* out,
+                                               bool extrapolate, unsigned* hints) {
+    CellPosition p[D];
+    unsigned flags = 0, nan = 0;
+    for (std::size_t a = 0; a < D; ++a) {
+        p[a] = t.axes[a].locate(x[a], extrapolate, hints ? hints + a : nullptr);
+        flags |= p[a].flags << (3 * a);
+        nan |= p[a].flags & 4u;
+    }
+    if (nan) {
+        for (std::size_t c = 0; c < C; ++c)
+            out[c] = std::numeric_limits<double>::quiet_NaN();
+        return flags;
+    }
+    return flags | blend_cell<D, C>(t, p, out);
+}
+
+template <std::size_t D, std::size_t C>
+inline unsigned interpolate(const LookupTable& t, const double* x, double* out, bool extrapolate,
+                            unsigned* hints) {
+    bool inside = true; // the common case: no axis needs its range, NaN or extrapolation tests
+    for (std::size_t a = 0; a < D; ++a)
+        inside &= t.axes[a].holds(x[a]);
+    if (!inside) return interpolate_outside<D, C>(t, x, out, extrapolate, hints);
+    CellPosition p[D];
+    for (std::size_t a = 0; a < D; ++a)
+        p[a] = t.axes[a].locate_inside(x[a], hints ? hints + a : nullptr);
+    return blend_cell<D, C>(t, p, out);
 }
 
 } // namespace propload::rt

@@ -80,8 +80,10 @@ struct AngleChain {
 };
 
 inline AngleChain angle_chain(double J, double alpha, double beta) {
-    const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta),
-                 sb = std::sin(beta);
+    // beta = 0, the derivatives of format 1's plane (propload_rt_unsteady): cos and sin of 0
+    // exactly, without the calls.
+    const double ca = std::cos(alpha), sa = std::sin(alpha);
+    const double cb = beta == 0.0 ? 1.0 : std::cos(beta), sb = beta == 0.0 ? beta : std::sin(beta);
     AngleChain c;
     const double qy = sb, qz = cb * sa, cos_theta = cb * ca;
     const double sin_theta = std::sqrt(qy * qy + qz * qz);
