@@ -103,6 +103,19 @@ unsigned velocity_lookup(const propload_rt_table* t, unsigned* hints, double pit
     return velocity_lookup_in(t, *table, hints, pitch, u, v, w, n, diameter, coeff);
 }
 
+// The cell of a derivative table, and one table's cell blended: out of line, so that the
+// unsteady lookup's loop stays small.
+[[gnu::noinline]] unsigned locate_derivative(const LookupTable& table, const double* x,
+                                             bool extrapolate, propload::rt::CellPosition* cell) {
+    return propload::rt::locate_cell<4>(table, x, extrapolate, nullptr, cell);
+}
+
+[[gnu::noinline]] unsigned blend_derivative(const LookupTable& table,
+                                            const propload::rt::CellPosition* cell,
+                                            double* reference) {
+    return propload::rt::blend_cell<4, 12>(table, cell, reference);
+}
+
 void copy_split(const double* interleaved, double* re, double* im) {
     for (int c = 0; c < 6; ++c) {
         if (re) re[c] = interleaved[2 * c];
@@ -137,11 +150,22 @@ unsigned unsteady_lookup(const propload_rt_table* t, double J, double pitch, dou
     double* outputs[2] = {d_alpha, d_beta};
     double rotated[2][12] = {};
     unsigned flags = 0;
+    propload::rt::CellPosition cell[4];
+    bool located = false;
     for (int k = 0; k < 2; ++k) {
         if (!(d_alpha && weight[0][k] != 0.0) && !(d_beta && weight[1][k] != 0.0)) continue;
+        if (!located || !t->set.derivatives_share_axes) {
+            const unsigned where = locate_derivative(*tables[k], x, t->extrapolate, cell);
+            if (where & propload::rt::nan_flags) {
+                if (d_alpha) fill_nan(d_alpha, 12);
+                if (d_beta) fill_nan(d_beta, 12);
+                return where;
+            }
+            flags |= where;
+            located = true;
+        }
         double reference[12];
-        flags |=
-            propload::rt::interpolate<4, 12>(*tables[k], x, reference, t->extrapolate, nullptr);
+        flags |= blend_derivative(*tables[k], cell, reference);
         for (std::size_t part = 0; part < 2; ++part) // re, then im
             propload::rt::rotate_from_reference(reference + part, chain.wind, rotated[k] + part, 2);
     }

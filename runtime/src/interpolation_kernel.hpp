@@ -67,36 +67,45 @@ inline unsigned blend_cell(const LookupTable& t, const CellPosition* p, double* 
 }
 
 // A query with a coordinate outside its axis, or NaN: out of line, so that the common case
-// stays small.
-template <std::size_t D, std::size_t C>
-[[gnu::noinline]] unsigned interpolate_outside(const LookupTable& t, const double* x, double* out,
-                                               bool extrapolate, unsigned* hints) {
-    CellPosition p[D];
-    unsigned flags = 0, nan = 0;
+// stays small. Returns the flags.
+template <std::size_t D>
+[[gnu::noinline]] unsigned locate_outside(const LookupTable& t, const double* x, bool extrapolate,
+                                          unsigned* hints, CellPosition* p) {
+    unsigned flags = 0;
     for (std::size_t a = 0; a < D; ++a) {
         p[a] = t.axes[a].locate(x[a], extrapolate, hints ? hints + a : nullptr);
         flags |= p[a].flags << (3 * a);
-        nan |= p[a].flags & 4u;
     }
-    if (nan) {
+    return flags;
+}
+
+// The cell of x on t's axes, into p; returns the flags (those of a NaN: nan_flags).
+template <std::size_t D>
+inline unsigned locate_cell(const LookupTable& t, const double* x, bool extrapolate,
+                            unsigned* hints, CellPosition* p) {
+    bool inside = true; // the common case: no axis needs its range, NaN or extrapolation tests
+    for (std::size_t a = 0; a < D; ++a)
+        inside &= t.axes[a].holds(x[a]);
+    if (!inside) return locate_outside<D>(t, x, extrapolate, hints, p);
+    for (std::size_t a = 0; a < D; ++a)
+        p[a] = t.axes[a].locate_inside(x[a], hints ? hints + a : nullptr);
+    return 0;
+}
+
+inline constexpr unsigned nan_flags =
+    PROPLOAD_RT_NAN(0) | PROPLOAD_RT_NAN(1) | PROPLOAD_RT_NAN(2) | PROPLOAD_RT_NAN(3);
+
+template <std::size_t D, std::size_t C>
+inline unsigned interpolate(const LookupTable& t, const double* x, double* out, bool extrapolate,
+                            unsigned* hints) {
+    CellPosition p[D];
+    const unsigned flags = locate_cell<D>(t, x, extrapolate, hints, p);
+    if (flags & nan_flags) {
         for (std::size_t c = 0; c < C; ++c)
             out[c] = std::numeric_limits<double>::quiet_NaN();
         return flags;
     }
     return flags | blend_cell<D, C>(t, p, out);
-}
-
-template <std::size_t D, std::size_t C>
-inline unsigned interpolate(const LookupTable& t, const double* x, double* out, bool extrapolate,
-                            unsigned* hints) {
-    bool inside = true; // the common case: no axis needs its range, NaN or extrapolation tests
-    for (std::size_t a = 0; a < D; ++a)
-        inside &= t.axes[a].holds(x[a]);
-    if (!inside) return interpolate_outside<D, C>(t, x, out, extrapolate, hints);
-    CellPosition p[D];
-    for (std::size_t a = 0; a < D; ++a)
-        p[a] = t.axes[a].locate_inside(x[a], hints ? hints + a : nullptr);
-    return blend_cell<D, C>(t, p, out);
 }
 
 } // namespace propload::rt

@@ -49,6 +49,11 @@ void prepare(TableSet& set) {
     for (auto& t : set.tables) {
         if (t) t->prepare();
     }
+    const LookupTable *d_alpha = set.get(TableKind::d_alpha), *d_beta = set.get(TableKind::d_beta);
+    set.derivatives_share_axes = d_alpha && d_beta && d_alpha->dimensions == d_beta->dimensions;
+    for (std::size_t a = 0; set.derivatives_share_axes && a < d_alpha->dimensions; ++a)
+        set.derivatives_share_axes =
+            d_alpha->axes[a].breakpoints() == d_beta->axes[a].breakpoints();
 }
 
 } // namespace propload::rt

@@ -19,6 +19,9 @@ enum class TableFrame : unsigned { angles = 1, cross_flow = 2 }; // = the format
 struct TableSet {
     TableFrame frame = TableFrame::angles;
     std::array<std::optional<LookupTable>, table_kind_count> tables;
+    // Both derivative tables over the same breakpoints (set by prepare): a lookup of both
+    // locates its cell once.
+    bool derivatives_share_axes = false;
     const LookupTable* get(TableKind kind) const {
         const auto& t = tables[static_cast<unsigned>(kind)];
         return t ? &*t : nullptr;
