@@ -94,33 +94,25 @@ CellPosition GridAxis::locate_outside(double x, bool extrapolate, unsigned* hint
 unsigned GridAxis::comparisons_to_locate(double x) const {
     if (index_mapped()) return 1;
     unsigned count = 0;
-    bisect(x, nullptr, &count);
+    bisect(x, &count);
     return count;
 }
 
-unsigned GridAxis::bisect(double x, unsigned* hint, unsigned* comparisons) const {
+unsigned GridAxis::bisect(double x, unsigned* comparisons) const {
+    // The last breakpoint <= x, clamped to the cells. Invariant: b[lo] <= x or lo = 0; b[hi] > x
+    // or hi = n - 1.
     const unsigned last_cell = static_cast<unsigned>(breakpoints_.size() - 2);
-    unsigned count = 0;
-    unsigned cell = 0;
-    if (hint && *hint <= last_cell && x >= breakpoints_[*hint] && x < breakpoints_[*hint + 1]) {
-        cell = *hint; // the common case of a time-stepping loop
-        count = 2;
-    } else {
-        // Bisection for the last breakpoint <= x, clamped to the cells.
-        unsigned lo = 0,
-                 hi = last_cell + 1; // invariant: b[lo] <= x or lo = 0; b[hi] > x or hi = n-1
-        while (hi - lo > 1) {
-            const unsigned mid = lo + (hi - lo) / 2;
-            ++count;
-            if (x >= breakpoints_[mid])
-                lo = mid;
-            else
-                hi = mid;
-        }
-        cell = lo > last_cell ? last_cell : lo;
+    unsigned count = 0, lo = 0, hi = last_cell + 1;
+    while (hi - lo > 1) {
+        const unsigned mid = lo + (hi - lo) / 2;
+        ++count;
+        if (x >= breakpoints_[mid])
+            lo = mid;
+        else
+            hi = mid;
     }
     if (comparisons) *comparisons = count;
-    return cell;
+    return lo > last_cell ? last_cell : lo;
 }
 
 } // namespace propload::rt

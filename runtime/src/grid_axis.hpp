@@ -6,8 +6,8 @@
 // earlier bucket is below x and every one of a later bucket above it: the bucket's count of
 // the breakpoints before it and one comparison with its own breakpoint give the cell exactly,
 // O(1) and without a branch, round-off included. Only an axis whose map would exceed
-// max_index_buckets falls back to a hint check and a binary search (at most ceil(log2 n) + 3
-// comparisons). No allocation after construction.
+// max_index_buckets falls back to a binary search (at most ceil(log2 n) comparisons). With a
+// hint, the previous cell is tried first. No allocation after construction.
 #include <algorithm>
 #include <cstddef>
 #include <string>
@@ -40,7 +40,7 @@ class GridAxis {
     inline CellPosition locate_inside(double x, unsigned* hint) const;
 
     // The breakpoint comparisons the search for x makes (without a hint): 1 on an index-mapped
-    // axis, and at most ceil(log2(n)) + 2 on any other; the test of the bound uses it.
+    // axis, and at most ceil(log2(n)) on any other; the test of the bound uses it.
     unsigned comparisons_to_locate(double x) const;
 
     const std::vector<double>& breakpoints() const { return breakpoints_; }
@@ -60,7 +60,7 @@ class GridAxis {
         double inverse_width; // 1 / (high - low): no division in a lookup
     };
     inline unsigned bucket_of(double x) const;
-    unsigned bisect(double x, unsigned* hint, unsigned* comparisons) const;
+    unsigned bisect(double x, unsigned* comparisons) const;
     CellPosition locate_outside(double x, bool extrapolate, unsigned* hint) const;
     bool build_index_map(std::size_t count);
 
@@ -94,7 +94,7 @@ CellPosition GridAxis::locate_inside(double x, unsigned* hint) const {
     if (hint && ((x >= hinted.low) & (x < hinted.high))) {
         i = static_cast<unsigned>(&hinted - cells_.data());
     } else if (buckets_.empty()) {
-        i = bisect(x, nullptr, nullptr);
+        i = bisect(x, nullptr);
     } else {
         const Bucket& bucket = buckets_[bucket_of(x)];
         i = bucket.cells_before + static_cast<unsigned>(x >= bucket.breakpoint);

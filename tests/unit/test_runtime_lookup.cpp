@@ -243,35 +243,42 @@ BOOST_AUTO_TEST_CASE(concurrent_lookups_agree) {
 }
 
 BOOST_AUTO_TEST_CASE(bounded_work_per_axis) {
-    // Uniform axes by arithmetic (at most 2 comparisons), any other by bisection (at most
-    // ceil(log2 n) + 2), for queries inside, outside, and at breakpoints.
-    std::vector<double> uniform, graded;
+    // Uniform and graded axes by their index maps (one comparison), an axis whose map would be
+    // too large by bisection (at most ceil(log2 n)), for queries inside, outside, and at
+    // breakpoints.
+    std::vector<double> uniform, graded, bisected{0.0};
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> decades(-7.0, 0.0);
     for (int i = 0; i < 1000; ++i) {
         uniform.push_back(-1.0 + 0.01 * i);
         graded.push_back(std::pow(1.0 + i, 1.5));
+        bisected.push_back(bisected.back() + std::pow(10.0, decades(rng)));
     }
-    const rt::GridAxis u(uniform), g(graded);
+    const rt::GridAxis u(uniform), g(graded), s(bisected);
     BOOST_TEST(u.uniform());
     BOOST_TEST(!g.uniform());
-    const unsigned bound = static_cast<unsigned>(std::ceil(std::log2(1000.0))) + 2;
-    std::mt19937 rng(3);
+    BOOST_TEST((u.index_mapped() && g.index_mapped() && !s.index_mapped()));
+    const unsigned bound = static_cast<unsigned>(std::ceil(std::log2(1001.0)));
     std::uniform_real_distribution<double> d(-0.2, 1.2);
     for (int k = 0; k < 10000; ++k) {
         const double t = d(rng);
         const double xu = uniform.front() + t * (uniform.back() - uniform.front());
         const double xg = graded.front() + t * (graded.back() - graded.front());
-        BOOST_TEST(u.comparisons_to_locate(xu) <= 2u);
-        BOOST_TEST(g.comparisons_to_locate(xg) <= bound);
+        const double xs = bisected.front() + t * (bisected.back() - bisected.front());
+        BOOST_TEST(u.comparisons_to_locate(xu) == 1u);
+        BOOST_TEST(g.comparisons_to_locate(xg) == 1u);
+        BOOST_TEST(s.comparisons_to_locate(xs) <= bound);
         // The cell found holds the query (inside the axis).
-        const auto cu = u.locate(xu, false, nullptr), cg = g.locate(xg, false, nullptr);
+        const auto cu = u.locate(xu, false, nullptr), cg = g.locate(xg, false, nullptr),
+                   cs = s.locate(xs, false, nullptr);
         if (t > 0.0 && t < 1.0) {
             BOOST_TEST((uniform[cu.index] <= xu && xu <= uniform[cu.index + 1]));
             BOOST_TEST((graded[cg.index] <= xg && xg <= graded[cg.index + 1]));
+            BOOST_TEST((bisected[cs.index] <= xs && xs <= bisected[cs.index + 1]));
         }
     }
     for (std::size_t i = 0; i < graded.size(); ++i) {
-        BOOST_TEST(g.comparisons_to_locate(graded[i]) <= bound);
-        BOOST_TEST(u.comparisons_to_locate(uniform[i]) <= 2u);
+        BOOST_TEST(s.comparisons_to_locate(bisected[i]) <= bound);
         BOOST_TEST(u.locate(uniform[i], false, nullptr).fraction ==
                    (i + 1 == uniform.size() ? 1.0 : 0.0));
     }
