@@ -5,6 +5,8 @@
 // components about x. A version 2 table holds them in its reference frame, where the cross-flow
 // wind runs along +z (alpha = theta, beta = 0); these functions take a query there and bring
 // the result back. Inline: the hot path of every lookup. No trigonometry on the velocity path.
+#include "sin_cos.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -49,9 +51,8 @@ inline WindDirection wind_of_velocity(double u, double v, double w, double inver
 // From the angles: (u, v, w) = J (cos(alpha) cos(beta), sin(beta), cos(beta) sin(alpha)), the
 // relative wind of eqs. 2.10-2.12 with n D = 1.
 inline WindDirection wind_of_angles(double J, double alpha, double beta) {
-    const double cb = std::cos(beta);
-    return wind_of_velocity(J * cb * std::cos(alpha), J * std::sin(beta), J * cb * std::sin(alpha),
-                            1.0);
+    const SinCos a = sin_cos(alpha), b = sin_cos(beta);
+    return wind_of_velocity(J * b.cos * a.cos, J * b.sin, J * b.cos * a.sin, 1.0);
 }
 
 // Turns the six components (CFx CFy CFz CMx CMy CMz, each `stride` doubles apart; the unsteady
@@ -80,10 +81,8 @@ struct AngleChain {
 };
 
 inline AngleChain angle_chain(double J, double alpha, double beta) {
-    // beta = 0, the derivatives of format 1's plane (propload_rt_unsteady): cos and sin of 0
-    // exactly, without the calls.
-    const double ca = std::cos(alpha), sa = std::sin(alpha);
-    const double cb = beta == 0.0 ? 1.0 : std::cos(beta), sb = beta == 0.0 ? beta : std::sin(beta);
+    const SinCos a = sin_cos(alpha), b = sin_cos(beta);
+    const double ca = a.cos, sa = a.sin, cb = b.cos, sb = b.sin;
     AngleChain c;
     const double qy = sb, qz = cb * sa, cos_theta = cb * ca;
     const double sin_theta = std::sqrt(qy * qy + qz * qz);
