@@ -81,17 +81,17 @@ unsigned steady_lookup(const propload_rt_table* t, unsigned* hints, double J, do
 inline unsigned velocity_lookup_in(const propload_rt_table* t, const LookupTable& table,
                                    unsigned* hints, double pitch, double u, double v, double w,
                                    double n, double diameter, double coeff[6]) {
-    const double nd = n * diameter;
-    if (!(nd != 0.0) || !std::isfinite(nd)) { // also NaN
+    const double nd = n * diameter, inverse_nd = 1.0 / nd;
+    if (!(nd != 0.0) || !std::isfinite(nd) || !std::isfinite(inverse_nd)) { // also NaN, subnormal
         fill_nan(coeff, 6);
         return PROPLOAD_RT_NAN(0) | PROPLOAD_RT_NAN(2);
     }
     if (cross_flow(t))
         return cross_flow_steady(t, table, hints, pitch,
-                                 propload::rt::wind_of_velocity(u, v, w, 1.0 / nd), coeff);
+                                 propload::rt::wind_of_velocity(u, v, w, inverse_nd), coeff);
     // Version 1: the angles of the velocity (alpha = atan2(w, u), beta = asin(v / V)).
     const double speed = std::sqrt(u * u + v * v + w * w);
-    const double x[4] = {speed / nd, pitch, std::atan2(w, u),
+    const double x[4] = {speed * inverse_nd, pitch, std::atan2(w, u),
                          speed > 0.0 ? std::asin(v / speed) : 0.0};
     return table.evaluate(x, coeff, t->extrapolate, hints);
 }
@@ -155,17 +155,14 @@ unsigned unsteady_lookup(const propload_rt_table* t, double J, double pitch, dou
     for (int k = 0; k < 2; ++k) {
         if (!(d_alpha && weight[0][k] != 0.0) && !(d_beta && weight[1][k] != 0.0)) continue;
         if (!located || !t->set.derivatives_share_axes) {
-            const unsigned where = locate_derivative(*tables[k], x, t->extrapolate, cell);
-            if (where & propload::rt::nan_flags) {
-                if (d_alpha) fill_nan(d_alpha, 12);
-                if (d_beta) fill_nan(d_beta, 12);
-                return where;
-            }
-            flags |= where;
+            flags |= locate_derivative(*tables[k], x, t->extrapolate, cell);
             located = true;
         }
         double reference[12];
-        flags |= blend_derivative(*tables[k], cell, reference);
+        if (flags & propload::rt::nan_flags) // NaN in, NaN out, the flags of both tables
+            fill_nan(reference, 12);
+        else
+            flags |= blend_derivative(*tables[k], cell, reference);
         for (std::size_t part = 0; part < 2; ++part) // re, then im
             propload::rt::rotate_from_reference(reference + part, chain.wind, rotated[k] + part, 2);
     }

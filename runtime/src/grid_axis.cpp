@@ -44,15 +44,16 @@ GridAxis::GridAxis(std::vector<double> breakpoints) : breakpoints_(std::move(bre
             uniform_ = false;
         if (i + 1 < n) narrowest = std::min(narrowest, breakpoints_[i + 1] - breakpoints_[i]);
     }
-    // Buckets no wider than the narrowest cell; where round-off still puts two breakpoints in
-    // one bucket, twice as many. Beyond max_index_buckets, bisection instead.
-    for (double count = std::ceil(span / narrowest) + 1.0;
-         count <= static_cast<double>(max_index_buckets); count *= 2.0) {
-        if (build_index_map(static_cast<std::size_t>(count))) return;
-    }
+    // Buckets narrower than the narrowest cell by a bucket in count, a margin of at least 2^-18
+    // of a bucket that the round-off of bucket_of (about 1e-16 of count buckets) cannot cross:
+    // no two breakpoints share a bucket (build_index_map checks it, and leaves the axis to
+    // bisection if they did). Beyond max_index_buckets, bisection.
+    const double count = std::ceil(span / narrowest) + 1.0;
+    if (count <= static_cast<double>(max_index_buckets))
+        build_index_map(static_cast<std::size_t>(count));
 }
 
-bool GridAxis::build_index_map(std::size_t count) {
+void GridAxis::build_index_map(std::size_t count) {
     inverse_bucket_width_ =
         static_cast<double>(count) / (breakpoints_.back() - breakpoints_.front());
     last_bucket_ = static_cast<double>(count - 1);
@@ -61,7 +62,7 @@ bool GridAxis::build_index_map(std::size_t count) {
         Bucket& bucket = buckets_[bucket_of(breakpoints_[j])];
         if (bucket.breakpoint != std::numeric_limits<double>::infinity()) {
             buckets_.clear();
-            return false;
+            return;
         }
         bucket.breakpoint = breakpoints_[j];
     }
@@ -70,7 +71,6 @@ bool GridAxis::build_index_map(std::size_t count) {
         bucket.cells_before = before;
         if (bucket.breakpoint != std::numeric_limits<double>::infinity()) ++before;
     }
-    return true;
 }
 
 CellPosition GridAxis::locate_outside(double x, bool extrapolate, unsigned* hint) const {

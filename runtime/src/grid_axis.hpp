@@ -5,9 +5,11 @@
 // built and at a lookup, and that arithmetic is monotonic in x, so every breakpoint of an
 // earlier bucket is below x and every one of a later bucket above it: the bucket's count of
 // the breakpoints before it and one comparison with its own breakpoint give the cell exactly,
-// O(1) and without a branch, round-off included. Only an axis whose map would exceed
-// max_index_buckets falls back to a binary search (at most ceil(log2 n) comparisons). With a
+// O(1) and without a branch, round-off included (ieee_arithmetic.hpp). Only an axis whose map would
+// exceed max_index_buckets falls back to a binary search (at most ceil(log2 n) comparisons). With a
 // hint, the previous cell is tried first. No allocation after construction.
+#include "ieee_arithmetic.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <string>
@@ -62,7 +64,7 @@ class GridAxis {
     inline unsigned bucket_of(double x) const;
     unsigned bisect(double x, unsigned* comparisons) const;
     CellPosition locate_outside(double x, bool extrapolate, unsigned* hint) const;
-    bool build_index_map(std::size_t count);
+    void build_index_map(std::size_t count);
 
     std::vector<double> breakpoints_;
     std::vector<Cell> cells_;

@@ -6,6 +6,8 @@
 // terms r^17 / 17! and r^16 / 16!, whose remainders are below 3e-18 there: within 2 units in
 // the last place of the correctly rounded values (tests/unit/test_sin_cos.cpp checks against
 // libm). Beyond |x| = 1e5 (no physical angle) and for infinities and NaN, libm.
+#include "ieee_arithmetic.hpp"
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -20,8 +22,8 @@ inline SinCos sin_cos(double x) {
     if (!(std::abs(x) <= 1e5)) return {std::sin(x), std::cos(x)};
     if (x == 0.0) return {x, 1.0}; // the sign of zero kept
     constexpr double two_over_pi = 0.63661977236758134308;
-    // pi/2 = p1 + p2 + p3: p1 and p2 with 33 significant bits, so that k p1 and k p2 are exact
-    // for |k| < 2^20.
+    // pi/2 = p1 + p2 + p3 to 1e-37: p1 and p2 with at most 33 significant bits, so that k p1
+    // and k p2 are exact for |k| < 2^20.
     constexpr double p1 = 1.5707963267341256, p2 = 6.077100506303966e-11,
                      p3 = 2.0222662487959506e-21;
     // Round to nearest without a rounding instruction (none in baseline x86-64): adding 1.5 *

@@ -25,25 +25,27 @@ struct WindDirection {
 inline WindDirection wind_of_velocity(double u, double v, double w, double inverse_nd) {
     WindDirection d;
     d.j_axial = u * inverse_nd;
+    // J_cross >= 0: a negative n D turns the direction of the cross-flow instead.
+    const double scale = std::abs(inverse_nd), turn = std::copysign(1.0, inverse_nd);
     // The cross-flow speed before the scaling, so that its square root runs beside the division
     // that gave inverse_nd (the lookup's longest chain of dependent instructions).
     const double cross = std::sqrt(v * v + w * w);
-    d.j_cross = cross * inverse_nd;
-    if (cross > 0.0 && cross <= std::numeric_limits<double>::max()) {
-        const double inverse = 1.0 / cross;
+    d.j_cross = cross * scale;               // NaN for a NaN component
+    if (cross >= 1e-150 && cross <= 1e150) { // squares far from underflow and overflow
+        const double inverse = turn / cross;
         d.ey = v * inverse;
         d.ez = w * inverse;
-    } else if (cross > 0.0) {
-        // An infinite cross-flow (or squares that overflow): its direction from the components
-        // scaled by the larger, the infinite ones as +-1 (inf / inf would be NaN).
+    } else if (!std::isnan(cross) && (v != 0.0 || w != 0.0)) {
+        // Squares that underflow or overflow, or an infinite cross-flow: the components scaled
+        // by the larger, the infinite ones as +-1 (inf / inf would be NaN).
         const double larger = std::max(std::abs(v), std::abs(w));
         const auto unit = [larger](double c) {
             return std::isinf(larger) ? (std::isinf(c) ? std::copysign(1.0, c) : 0.0) : c / larger;
         };
         const double y = unit(v), z = unit(w), length = std::sqrt(y * y + z * z);
-        d.ey = y / length;
-        d.ez = z / length;
-        if (!std::isinf(larger)) d.j_cross = larger * length * inverse_nd;
+        d.ey = turn * y / length;
+        d.ez = turn * z / length;
+        if (!std::isinf(larger)) d.j_cross = larger * (length * scale);
     }
     return d;
 }

@@ -339,3 +339,91 @@ BOOST_AUTO_TEST_CASE(index_map_finds_the_cell_holding_the_query_beside_every_bre
         }
     }
 }
+
+namespace {
+
+// A format 2 table set: the steady table over (J_axial, pitch, J_cross), the derivative tables
+// over (J_axial, pitch, J_cross, freq), values a multilinear function of the coordinates; the
+// d_beta table's J_axial axis ends at j_axial_end_beta.
+propload_rt_table* cross_flow_table(double j_axial_end_beta) {
+    rt::TableSet set;
+    set.frame = rt::TableFrame::cross_flow;
+    for (unsigned k = 0; k < rt::table_kind_count; ++k) {
+        rt::LookupTable t;
+        t.dimensions = k == 0 ? 3 : 4;
+        const std::vector<std::vector<double>> b = {
+            {-1.0, 0.0, 0.7, k == 2 ? j_axial_end_beta : 2.0},
+            {0.1, 0.3, 0.4},
+            {0.0, 0.5, 1.5, 3.0},
+            {0.0, 1.0, 2.5}};
+        for (std::size_t a = 0; a < t.dimensions; ++a)
+            t.axes[a] = rt::GridAxis(b[a]);
+        t.components = k == 0 ? 6 : 12;
+        t.status.assign(t.point_count(), rt::converged);
+        for (const double ja : b[0])
+            for (const double p : b[1])
+                for (const double jc : b[2])
+                    for (const double f : k == 0 ? std::vector<double>{0.0} : b[3])
+                        for (std::size_t c = 0; c < t.components; ++c)
+                            t.values.push_back(multilinear(static_cast<int>(c % 6), ja, p, jc, f));
+        set.tables[k] = std::move(t);
+    }
+    const auto bytes = rt::to_rt_binary(set);
+    propload_rt_table* table = nullptr;
+    char err[256];
+    BOOST_REQUIRE_EQUAL(
+        propload_rt_open_memory(bytes.data(), bytes.size(), PROPLOAD_RT_CLAMP, &table, err, 256),
+        0);
+    return table;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(velocity_entry_depends_on_the_velocity_over_n_d_only) {
+    // J_axial = u/(nD), J_cross = |(v, w)|/|nD| and the direction of (v, w)/(nD): scaling the
+    // velocity and n together changes nothing, down to cross-flows whose squares underflow and
+    // up to ones whose squares overflow; a negative n D is the velocity reversed.
+    propload_rt_table* t = cross_flow_table(2.0);
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> any(-1.0, 1.0);
+    for (int k = 0; k < 500; ++k) {
+        const double u = 1.0 + any(rng), v = 1.2 * any(rng), w = 1.2 * any(rng),
+                     p = 0.25 + 0.1 * any(rng);
+        double c[6];
+        const unsigned flags = propload_rt_steady_velocity(t, p, u, v, w, 1.0, 1.0, c);
+        for (const double s : {1e-200, 1e-160, 1e160, 1e200}) {
+            double scaled[6];
+            BOOST_TEST(propload_rt_steady_velocity(t, p, s * u, s * v, s * w, s, 1.0, scaled) ==
+                       flags);
+            for (int j = 0; j < 6; ++j)
+                BOOST_TEST(std::abs(scaled[j] - c[j]) <= 1e-12 * (1.0 + std::abs(c[j])));
+        }
+        double negative[6], reversed[6];
+        const unsigned f1 = propload_rt_steady_velocity(t, p, u, v, w, -1.0, 1.0, negative);
+        const unsigned f2 = propload_rt_steady_velocity(t, p, -u, -v, -w, 1.0, 1.0, reversed);
+        BOOST_TEST(f1 == f2);
+        BOOST_TEST(std::memcmp(negative, reversed, sizeof negative) == 0);
+    }
+    propload_rt_close(t);
+}
+
+BOOST_AUTO_TEST_CASE(unsteady_nan_in_keeps_the_range_flags_of_both_derivative_tables) {
+    // d_beta's J_axial axis ends at 1.8, d_alpha's at 2: at J_axial 1.9 and a NaN pitch both
+    // derivatives are NaN, flagged NaN in pitch and above in J_axial (from d_beta); with a
+    // finite pitch only d/dbeta's table is above its range.
+    for (const double end : {1.8, 2.0}) {
+        propload_rt_table* t = cross_flow_table(end);
+        double ar[6], ai[6], br[6], bi[6];
+        const double J = 1.9 / std::cos(0.3), alpha = 0.3, beta = 0.0;
+        const unsigned above = end < 1.9 ? PROPLOAD_RT_ABOVE(0) : 0u;
+        BOOST_TEST(propload_rt_unsteady_derivatives(t, J, std::nan(""), alpha, 0.2, 1.0, ar, ai, br,
+                                                    bi) == (above | PROPLOAD_RT_NAN(1)));
+        for (int j = 0; j < 6; ++j)
+            BOOST_TEST(
+                (std::isnan(ar[j]) && std::isnan(ai[j]) && std::isnan(br[j]) && std::isnan(bi[j])));
+        // beta = 0: d/dbeta at beta = 0 weighs d_beta's table alone, d/dalpha d_alpha's.
+        BOOST_TEST(propload_rt_unsteady_derivatives(t, J, 0.2, alpha, beta, 1.0, ar, ai, br, bi) ==
+                   above);
+        propload_rt_close(t);
+    }
+}
