@@ -172,18 +172,19 @@ Vec simpson_from_nodes(F& f, double a, double b, const std::vector<Vec>& nodes, 
     auto l1 = magnitude(total);
     for (int p = 0; p < panels; ++p) {
         panel_sums[p] = (h / 6.0) * (nodes[2 * p] + (4.0 * nodes[2 * p + 1] + nodes[2 * p + 2]));
-        total = total + panel_sums[p];
-        l1 = l1 + (h / 6.0) * (magnitude(nodes[2 * p]) +
-                               (4.0 * magnitude(nodes[2 * p + 1]) + magnitude(nodes[2 * p + 2])));
+        total += panel_sums[p];
+        add_magnitude(l1, h / 6.0, nodes[2 * p]);
+        add_magnitude(l1, 4.0 * h / 6.0, nodes[2 * p + 1]);
+        add_magnitude(l1, h / 6.0, nodes[2 * p + 2]);
     }
     if (!adapt) return total;
     l1 = with_floor(l1);
     total = zero_like(total);
     auto unresolved = magnitude(total);
     for (int p = 0; p < panels; ++p) {
-        total = total + simpson_refine(f, a + p * h, a + (p + 1) * h, nodes[2 * p],
-                                       nodes[2 * p + 1], nodes[2 * p + 2], panel_sums[p], b - a, l1,
-                                       tolerance, 1, unresolved);
+        total +=
+            simpson_refine(f, a + p * h, a + (p + 1) * h, nodes[2 * p], nodes[2 * p + 1],
+                           nodes[2 * p + 2], panel_sums[p], b - a, l1, tolerance, 1, unresolved);
     }
     for (std::size_t j = 0; j < unresolved.size(); ++j) {
         if (unresolved[j] > tolerance * l1[j]) report.converged = false;
@@ -221,8 +222,8 @@ auto integrate_clenshaw_curtis(F&& f, double tolerance, IntegrationReport& repor
         auto sum = zero_like(values[0]);
         auto l1 = magnitude(sum);
         for (std::size_t i = 0; i < values.size(); ++i) {
-            sum = sum + rule.weights[i] * values[i];
-            l1 = l1 + rule.weights[i] * magnitude(values[i]);
+            add_scaled(sum, rule.weights[i], values[i]);
+            add_magnitude(l1, rule.weights[i], values[i]);
         }
         return std::pair{sum, detail::disk_scale(sum, l1)};
     };
@@ -266,8 +267,8 @@ auto integrate_ring(Pair&& pair, const IntegrationSettings& settings, Integratio
     auto sum = 0.5 * (values[0] + values[n]);
     auto abs_sum = 0.5 * (magnitude(values[0]) + magnitude(values[n]));
     for (int k = 1; k < n; ++k) {
-        sum = sum + values[k];
-        abs_sum = abs_sum + magnitude(values[k]);
+        sum += values[k];
+        add_magnitude(abs_sum, 1.0, values[k]);
     }
     if (fixed) return (pi / n) * sum;
     detail::DoublingErrorEstimate error_of;
@@ -278,14 +279,14 @@ auto integrate_ring(Pair&& pair, const IntegrationSettings& settings, Integratio
         for (int k = 0; k < n; ++k) {
             finer[2 * k] = std::move(values[k]);
             finer[2 * k + 1] = pair(pi * (k + 0.5) / n);
-            added = added + finer[2 * k + 1];
-            abs_added = abs_added + magnitude(finer[2 * k + 1]);
+            added += finer[2 * k + 1];
+            add_magnitude(abs_added, 1.0, finer[2 * k + 1]);
         }
         finer[2 * n] = std::move(values[n]);
         values = std::move(finer);
         const auto coarse = (pi / n) * sum;
-        sum = sum + added;
-        abs_sum = abs_sum + abs_added;
+        sum += added;
+        abs_sum += abs_added;
         n *= 2;
         const auto fine = (pi / n) * sum;
         const double change =

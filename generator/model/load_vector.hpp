@@ -50,6 +50,12 @@ std::array<Scalar, N> operator+(std::array<Scalar, N> a, const std::array<Scalar
     return a;
 }
 template <class Scalar, std::size_t N>
+std::array<Scalar, N>& operator+=(std::array<Scalar, N>& a, const std::array<Scalar, N>& b) {
+    for (std::size_t j = 0; j < N; ++j)
+        a[j] += b[j];
+    return a;
+}
+template <class Scalar, std::size_t N>
 std::array<Scalar, N> operator*(double s, std::array<Scalar, N> a) {
     for (auto& v : a)
         v *= s;
@@ -74,6 +80,12 @@ std::vector<Scalar> operator+(std::vector<Scalar> a, const std::vector<Scalar>& 
     return a;
 }
 template <class Scalar>
+std::vector<Scalar>& operator+=(std::vector<Scalar>& a, const std::vector<Scalar>& b) {
+    for (std::size_t j = 0; j < a.size(); ++j)
+        a[j] += b[j];
+    return a;
+}
+template <class Scalar>
 std::vector<Scalar> operator*(double s, std::vector<Scalar> a) {
     for (auto& v : a)
         v *= s;
@@ -89,6 +101,21 @@ std::vector<double> magnitude(const std::vector<Scalar>& a) {
 template <class Scalar>
 std::vector<Scalar> zero_like(const std::vector<Scalar>& a) {
     return std::vector<Scalar>(a.size());
+}
+
+// a += w b, component by component, without a temporary.
+template <class Vec>
+void add_scaled(Vec& a, double w, const Vec& b) {
+    for (std::size_t j = 0; j < a.size(); ++j)
+        a[j] += w * b[j];
+}
+
+// m += w |a|, component by component, without a temporary (the integrators' running sums of
+// magnitudes; m from magnitude() or zero_like of one).
+template <class Magnitudes, class Vec>
+void add_magnitude(Magnitudes& m, double w, const Vec& a) {
+    for (std::size_t j = 0; j < a.size(); ++j)
+        m[j] += w * magnitude_of(a[j]);
 }
 
 } // namespace propload
