@@ -1,6 +1,6 @@
 # propload_bench: lookup against direct evaluation. `cmake --build build --target bench` runs it
 # on the bundled default table (built first if missing).
-add_executable(propload_bench propload_bench.cpp)
+add_executable(propload_bench propload_bench.cpp unsteady_table_error.cpp)
 target_link_libraries(propload_bench PRIVATE propload_table propload_io)
 target_include_directories(propload_bench PRIVATE ${PROJECT_SOURCE_DIR}/generator)
 set(bench_case ${PROJECT_SOURCE_DIR}/cases/thesis_listing31/case.xml)

@@ -13,6 +13,7 @@
 #include "table/grid_spec.hpp"
 #include "table/table_generator.hpp"
 #include "thread_cpu_time.hpp"
+#include "unsteady_table_error.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -358,7 +359,14 @@ int main(int argc, char** argv) {
         table_points *= axes.a[k].size();
     const auto table_bytes = static_cast<long long>(std::filesystem::file_size(table_path));
 
-    // 7. Generator scaling: points per second with 1 and 2 threads on a small grid.
+    // 7. The derivative tables' error against direct evaluation (format 2), at the grid's
+    // unsteady tolerance, at a tenth as many points (each direct point costs 5-50 ms).
+    const double unsteady_tolerance =
+        grid_path.empty() ? 1e-4 : read_grid_spec(grid_path).unsteady_tolerance;
+    const auto unsteady_error =
+        bench::unsteady_table_error(prop, table, std::max(1, points / 10), unsteady_tolerance);
+
+    // 8. Generator scaling: points per second with 1 and 2 threads on a small grid.
     double generate_1 = 0.0, generate_2 = 0.0;
     if (!grid_path.empty()) {
         GridSpec small = read_grid_spec(grid_path);
@@ -407,7 +415,10 @@ int main(int argc, char** argv) {
             "\"attached_points\": %d, "
             "\"stalled_points\": %d, \"sections_per_inclined_evaluation\": %ld, "
             "\"generate_points_per_s_1_thread\": %.2f, "
-            "\"generate_points_per_s_2_threads\": %.2f, \"machine\": \"%s, %u cores\", \"table\": "
+            "\"generate_points_per_s_2_threads\": %.2f, "
+            "\"unsteady_table_rel_rms_error_random\": %.4g, "
+            "\"unsteady_table_rel_max_error_random\": %.4g, \"unsteady_table_error_points\": %d, "
+            "\"machine\": \"%s, %u cores\", \"table\": "
             "\"%s\", \"case\": \"%s\"}\n",
             steady_lookup * 1e9, steady_lookup_angles * 1e9, hinted * 1e9, unsteady_lookup * 1e9,
             unsteady_both * 1e9, v2 ? 2 : 1, attached_rms_worst, attached_max_worst, table_points,
@@ -415,7 +426,8 @@ int main(int argc, char** argv) {
             direct_unsteady * 1e6, direct_unsteady_both * 1e6, per_added_frequency * 1e6,
             direct_unsteady_both_1e4 * 1e6, per_added_frequency_1e4 * 1e6, speedup,
             attached_rms_worst, attached_max_worst, stalled_rms_worst, attached_errors.n,
-            stalled_errors.n, sections_inclined, generate_1, generate_2, cpu_model().c_str(),
+            stalled_errors.n, sections_inclined, generate_1, generate_2, unsteady_error.worst_rms,
+            unsteady_error.worst_max, unsteady_error.points, cpu_model().c_str(),
             std::thread::hardware_concurrency(), table_path.c_str(), case_path.c_str());
     } else {
         std::printf("machine: %s, %u cores\ntable: %s\n", cpu_model().c_str(),
@@ -449,6 +461,10 @@ int main(int argc, char** argv) {
                 std::printf(" %8.2e", e->max[k]);
             std::printf("\n");
         }
+        if (unsteady_error.points > 0)
+            std::printf("unsteady tables vs direct (d/dalpha, d/dbeta at any direction), relative "
+                        "to each component's largest: %d points, worst rms %.2e, max %.2e\n",
+                        unsteady_error.points, unsteady_error.worst_rms, unsteady_error.worst_max);
         std::printf("generator: %.1f points/s with 1 thread, %.1f with 2\n", generate_1,
                     generate_2);
     }
