@@ -4,6 +4,7 @@
 // usage: propload_bench --case CASE.xml --table TABLE.h5 [--grid GRID.xml] [--json] [--points N]
 //        [--sample-table OTHER.h5]   (draw the random points of the error from OTHER's domain, so
 //                                     that two tables are compared at the same points)
+#include "cross_flow_direction.hpp"
 #include "io/case_file.hpp"
 #include "model/stall.hpp"
 #include "model/unsteady.hpp"
@@ -11,12 +12,12 @@
 #include "table/cross_flow_generator.hpp"
 #include "table/cross_flow_tables.hpp"
 #include "table/grid_spec.hpp"
+#include "table/parallel_for.hpp"
 #include "table/table_generator.hpp"
 #include "thread_cpu_time.hpp"
 #include "unsteady_table_error.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -94,8 +95,7 @@ std::vector<OperatingPoint> random_points(const propload_rt_table* t, int count,
         const double ja = uniform_in(axes.a[0]), pitch = uniform_in(axes.a[1]),
                      jc = uniform_in(axes.a[2]);
         const double psi = std::uniform_real_distribution<double>(0.0, 2.0 * M_PI)(rng);
-        const double v = jc * std::cos(psi), w = jc * std::sin(psi), J = std::hypot(ja, jc);
-        points.push_back({J, pitch, std::atan2(w, ja), J > 0.0 ? std::asin(v / J) : 0.0});
+        points.push_back(bench::in_cross_flow_direction(ja, pitch, jc, psi));
     }
     return points;
 }
@@ -320,21 +320,12 @@ int main(int argc, char** argv) {
     const std::vector<OperatingPoint> samples = random_points(sample_table, points, 4242);
     std::vector<std::array<double, 6>> direct(samples.size());
     std::vector<char> is_attached(samples.size());
-    {
-        std::atomic<std::size_t> next{0};
-        std::vector<std::thread> pool;
-        for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t) {
-            pool.emplace_back([&] {
-                for (std::size_t s; (s = next++) < samples.size();) {
-                    const auto c = prop.steady(samples[s], table_options).coefficients;
-                    std::copy(c.begin(), c.end(), direct[s].begin());
-                    is_attached[s] = !ring_stalled_at_075R(prop, samples[s]);
-                }
-            });
-        }
-        for (auto& t : pool)
-            t.join();
-    }
+    parallel_for(samples.size(), static_cast<int>(std::thread::hardware_concurrency()),
+                 [&](std::size_t s) {
+                     const auto c = prop.steady(samples[s], table_options).coefficients;
+                     std::copy(c.begin(), c.end(), direct[s].begin());
+                     is_attached[s] = !ring_stalled_at_075R(prop, samples[s]);
+                 });
     for (std::size_t s = 0; s < samples.size(); ++s) {
         double c[6];
         propload_rt_steady(table, samples[s].advance_ratio, samples[s].pitch_rad,

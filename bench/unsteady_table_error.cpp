@@ -1,10 +1,11 @@
 #include "unsteady_table_error.hpp"
 
+#include "cross_flow_direction.hpp"
 #include "model/unsteady.hpp"
+#include "table/parallel_for.hpp"
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -47,31 +48,20 @@ UnsteadyTableError unsteady_table_error(const Propeller& propeller, const proplo
         const double ja = uniform_in(axes[0]), pitch = uniform_in(axes[1]),
                      jc = uniform_in(axes[2]), freq = uniform_in(axes[3]);
         const double psi = std::uniform_real_distribution<double>(0.0, 2.0 * std::numbers::pi)(rng);
-        const double v = jc * std::cos(psi), w = jc * std::sin(psi), J = std::hypot(ja, jc);
-        samples.push_back({{J, pitch, std::atan2(w, ja), J > 0.0 ? std::asin(v / J) : 0.0}, freq});
+        samples.push_back({in_cross_flow_direction(ja, pitch, jc, psi), freq});
     }
     SteadyOptions options;
     options.integration.tolerance = tolerance;
     std::vector<Derivatives> direct(samples.size());
-    {
-        constexpr InflowAngle both[2] = {InflowAngle::alpha, InflowAngle::beta};
-        std::atomic<std::size_t> next{0};
-        std::vector<std::thread> pool;
-        for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t) {
-            pool.emplace_back([&] {
-                for (std::size_t s; (s = next++) < samples.size();) {
-                    const double freq[1] = {samples[s].freq};
-                    const auto r =
-                        unsteady_derivatives(propeller, samples[s].op, both, freq, options);
-                    for (int d = 0; d < 2; ++d)
-                        std::copy(r[d].derivatives[0].begin(), r[d].derivatives[0].end(),
-                                  direct[s][d].begin());
-                }
-            });
-        }
-        for (auto& t : pool)
-            t.join();
-    }
+    constexpr InflowAngle both[2] = {InflowAngle::alpha, InflowAngle::beta};
+    parallel_for(
+        samples.size(), static_cast<int>(std::thread::hardware_concurrency()), [&](std::size_t s) {
+            const double freq[1] = {samples[s].freq};
+            const auto r = unsteady_derivatives(propeller, samples[s].op, both, freq, options);
+            for (int d = 0; d < 2; ++d)
+                std::copy(r[d].derivatives[0].begin(), r[d].derivatives[0].end(),
+                          direct[s][d].begin());
+        });
     std::array<double, 6> scale{};
     for (const auto& d : direct)
         for (const auto& per_angle : d)

@@ -82,7 +82,7 @@ inline unsigned velocity_lookup_in(const propload_rt_table* t, const LookupTable
                                    unsigned* hints, double pitch, double u, double v, double w,
                                    double n, double diameter, double coeff[6]) {
     const double nd = n * diameter, inverse_nd = 1.0 / nd;
-    if (!(nd != 0.0) || !std::isfinite(nd) || !std::isfinite(inverse_nd)) { // also NaN, subnormal
+    if (!std::isfinite(nd) || !std::isfinite(inverse_nd)) { // also 0, NaN, subnormal
         fill_nan(coeff, 6);
         return PROPLOAD_RT_NAN(0) | PROPLOAD_RT_NAN(2);
     }

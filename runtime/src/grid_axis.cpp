@@ -35,15 +35,9 @@ GridAxis::GridAxis(std::vector<double> breakpoints) : breakpoints_(std::move(bre
     inside_low_ = breakpoints_.front();
     inside_high_ = breakpoints_.back();
     const double span = breakpoints_.back() - breakpoints_.front();
-    const double step = span / static_cast<double>(n - 1);
-    uniform_ = true;
     double narrowest = span;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double expected = breakpoints_.front() + step * static_cast<double>(i);
-        if (std::abs(breakpoints_[i] - expected) > 1e-12 * (std::abs(expected) + step))
-            uniform_ = false;
-        if (i + 1 < n) narrowest = std::min(narrowest, breakpoints_[i + 1] - breakpoints_[i]);
-    }
+    for (std::size_t i = 0; i + 1 < n; ++i)
+        narrowest = std::min(narrowest, breakpoints_[i + 1] - breakpoints_[i]);
     // Buckets narrower than the narrowest cell by a bucket in count, a margin of at least 2^-18
     // of a bucket that the round-off of bucket_of (about 1e-16 of count buckets) cannot cross:
     // no two breakpoints share a bucket (build_index_map checks it, and leaves the axis to
@@ -89,6 +83,18 @@ CellPosition GridAxis::locate_outside(double x, bool extrapolate, unsigned* hint
                      : below     ? 0.0
                                  : 1.0;
     return {i, t, below ? 1u : 2u};
+}
+
+bool GridAxis::uniform() const {
+    const std::size_t n = breakpoints_.size();
+    if (n < 2) return false;
+    const double step = (breakpoints_.back() - breakpoints_.front()) / static_cast<double>(n - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double expected = breakpoints_.front() + step * static_cast<double>(i);
+        if (std::abs(breakpoints_[i] - expected) > 1e-12 * (std::abs(expected) + step))
+            return false;
+    }
+    return true;
 }
 
 unsigned GridAxis::comparisons_to_locate(double x) const {

@@ -47,7 +47,7 @@ class GridAxis {
 
     const std::vector<double>& breakpoints() const { return breakpoints_; }
     std::size_t size() const { return breakpoints_.size(); }
-    bool uniform() const { return uniform_; }
+    bool uniform() const; // equally spaced breakpoints (to 1e-12 of the step)
     bool index_mapped() const { return !buckets_.empty(); }
 
     static constexpr std::size_t max_index_buckets = std::size_t{1} << 18;
@@ -68,7 +68,6 @@ class GridAxis {
 
     std::vector<double> breakpoints_;
     std::vector<Cell> cells_;
-    bool uniform_ = false;
     double inverse_bucket_width_ = 0.0;
     double last_bucket_ = 0.0; // the index of the last bucket
     std::vector<Bucket> buckets_;
