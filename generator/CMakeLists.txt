@@ -52,6 +52,7 @@ add_library(propload_table STATIC
   table/hdf5_write.cpp
   table/cross_flow_tables.cpp
   table/breakpoint_placement.cpp
+  table/table_nodes.cpp
   table/progress_log.cpp
   table/workers.cpp
   table/cross_flow_writer.cpp

@@ -42,6 +42,9 @@ std::string options_json(const GridSpec& grid) {
     if (grid.unsteady_tolerance != grid.tolerance)
         o.number("unsteady_tolerance", grid.unsteady_tolerance);
     if (grid.format_version == 2) o.number("target_error", grid.target_error);
+    if (grid.unsteady_target_error > 0.0)
+        o.number("unsteady_target_error", grid.unsteady_target_error)
+            .integer("unsteady_max_points", static_cast<long>(grid.unsteady_max_points));
     o.boolean("steady", grid.steady).boolean("unsteady", grid.unsteady);
     return o.str();
 }
@@ -84,14 +87,35 @@ void print_cross_flow_report(const std::string& output, const GridSpec& grid,
                      "  breakpoints placed for a target error of %g: %ld model evaluations%s\n",
                      grid.target_error, r.placement_evaluations,
                      r.budget_reached ? " (stopped at maxPoints: the target may be missed)" : "");
-    if (!grid.steady) return;
-    std::fprintf(stderr, "  achieved error at random points, relative to each component's range "
-                         "(CFx CFy CFz CMx CMy CMz):\n");
-    for (int regime = 0; regime < 2; ++regime) {
-        std::fprintf(stderr, "  %s, %d points\n", regime == 0 ? "attached" : "stalled",
-                     r.achieved.samples[regime]);
-        print_components("rms", r.achieved.rms[regime]);
-        print_components("max", r.achieved.max[regime]);
+    if (grid.unsteady_target_error > 0.0)
+        std::fprintf(stderr,
+                     "  unsteady breakpoints placed for a target error of %g: %ld unsteady nodes "
+                     "computed%s\n",
+                     grid.unsteady_target_error, r.unsteady_placement_evaluations,
+                     r.unsteady_budget_reached
+                         ? " (stopped at unsteadyMaxPoints: the target may be missed)"
+                         : "");
+    const auto print_achieved = [](const AchievedError& e) {
+        for (int regime = 0; regime < 2; ++regime) {
+            std::fprintf(stderr, "  %s, %d points\n", regime == 0 ? "attached" : "stalled",
+                         e.samples[regime]);
+            print_components("rms", e.rms[regime]);
+            print_components("max", e.max[regime]);
+        }
+    };
+    if (grid.steady) {
+        std::fprintf(stderr, "  achieved error at random points, relative to each component's "
+                             "range (CFx CFy CFz CMx CMy CMz):\n");
+        print_achieved(r.achieved);
+    }
+    if (grid.unsteady) {
+        for (int d = 0; d < 2; ++d) {
+            std::fprintf(stderr,
+                         "  unsteady d/d%s: achieved error at random points, relative to each "
+                         "component's largest modulus (CFx CFy CFz CMx CMy CMz):\n",
+                         d == 0 ? "alpha" : "beta");
+            print_achieved(r.achieved_unsteady[d]);
+        }
     }
 }
 
@@ -99,8 +123,8 @@ int run_generate(int argc, char** argv) {
     std::string case_path, grid_path, output;
     GenerateSettings settings;
     bool quiet = false, strict_geometry = false;
-    double target_error = -1.0;
-    long max_points = 0;
+    double target_error = -1.0, unsteady_target_error = -1.0;
+    long max_points = 0, unsteady_max_points = 0;
     po::options_description options("propload generate");
     options.add_options()("case", po::value(&case_path)->required(), "propeller case file (XML)")(
         "grid", po::value(&grid_path)->required(), "grid spec (XML, schemas/grid.xsd)")(
@@ -115,11 +139,21 @@ int run_generate(int argc, char** argv) {
         "max-points", po::value(&max_points),
         "budget of steady points for --target-error (overrides the grid's maxPoints)")(
         "error-points", po::value(&settings.achieved_error_points)->default_value(2000),
-        "random points at which the achieved error is measured (format version 2)");
+        "random points at which the achieved error is measured (format version 2)")(
+        "unsteady-target-error", po::value(&unsteady_target_error),
+        "place the unsteady tables' breakpoints until the interpolation error is at most this "
+        "fraction of each component's largest modulus (format version 2 grids; overrides the "
+        "grid's unsteadyTargetError)")(
+        "unsteady-max-points", po::value(&unsteady_max_points),
+        "budget of points of each unsteady table for --unsteady-target-error (overrides the "
+        "grid's unsteadyMaxPoints)")(
+        "unsteady-error-points", po::value(&settings.unsteady_error_points)->default_value(200),
+        "random points at which the unsteady tables' error is measured (format version 2)");
     add_strict_geometry_option(options, strict_geometry);
     if (!parse_command_line(argc, argv, options,
                             "usage: propload generate --case FILE --grid FILE -o OUT.h5 [--threads "
-                            "N] [--resume] [--quiet] [--target-error E] [--max-points N]")) {
+                            "N] [--resume] [--quiet] [--target-error E] [--max-points N] "
+                            "[--unsteady-target-error E] [--unsteady-max-points N]")) {
         return exit_ok;
     }
     if (settings.threads < 0 || settings.threads > 1024)
@@ -142,8 +176,33 @@ int run_generate(int argc, char** argv) {
             grid.max_points = static_cast<std::size_t>(max_points);
         }
     }
+    if (unsteady_target_error >= 0.0 || unsteady_max_points > 0) {
+        if (grid.format_version != 2)
+            throw InputError(grid_path + ": --unsteady-target-error and --unsteady-max-points need "
+                                         "a grid of format version 2 (axes J_axial, pitch_deg, "
+                                         "J_cross)");
+        if (unsteady_target_error >= 0.0) {
+            if (!(unsteady_target_error == 0.0 ||
+                  (unsteady_target_error >= 1e-5 && unsteady_target_error <= 0.5)))
+                throw InputError(
+                    "--unsteady-target-error must be 0 (axes as given) or lie in [1e-5, 0.5]");
+            grid.unsteady_target_error = unsteady_target_error;
+        }
+        if (unsteady_max_points > 0) {
+            if (unsteady_max_points < 16 ||
+                static_cast<std::size_t>(unsteady_max_points) > rt::max_table_points)
+                throw InputError("--unsteady-max-points must lie in [16, 10^7]");
+            grid.unsteady_max_points = static_cast<std::size_t>(unsteady_max_points);
+        }
+        if (grid.unsteady_target_error > 0.0 &&
+            grid.j_axial.size() * grid.pitch_rad.size() * grid.j_cross.size() * grid.freq.size() >
+                grid.unsteady_max_points)
+            throw InputError("--unsteady-max-points is below the points of the grid's axes");
+    }
     if (settings.achieved_error_points < 0 || settings.achieved_error_points > 1000000)
         throw InputError("--error-points must lie in [0, 1000000]");
+    if (settings.unsteady_error_points < 0 || settings.unsteady_error_points > 100000)
+        throw InputError("--unsteady-error-points must lie in [0, 100000]");
     TableProvenance p;
     p.program_version = program_version();
     p.creation_time = iso8601_now();
@@ -284,8 +343,9 @@ int run_inspect(int argc, char** argv) {
             for (int regime = 0; regime < 2; ++regime) {
                 if (d.achieved_rms[regime].empty()) continue;
                 std::printf("  %-22s achieved error, %s flow, %d random points (relative to each "
-                            "component's range; target %g)\n",
+                            "component's %s; target %g)\n",
                             "", regime == 0 ? "attached" : "stalled", d.achieved_samples[regime],
+                            d.name.rfind("/unsteady", 0) == 0 ? "largest modulus" : "range",
                             d.target_error);
                 for (const auto* kind : {&d.achieved_rms[regime], &d.achieved_max[regime]}) {
                     std::printf("  %-22s   %s", "",

@@ -1,12 +1,14 @@
 #include "cross_flow_generator.hpp"
 
 #include "../io/input_error.hpp"
+#include "../model/stall.hpp"
 #include "../model/unsteady.hpp"
 #include "breakpoint_placement.hpp"
 #include "cross_flow_writer.hpp"
 #include "lookup_table.hpp"
 #include "progress_log.hpp"
 #include "sha256.hpp"
+#include "table_nodes.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -25,28 +27,15 @@ double seconds_since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-void require_finite(bool finite, double j_axial, double pitch_rad, double j_cross) {
-    if (finite) return;
-    char point[160];
-    std::snprintf(point, sizeof point, "J_axial %g, pitch %g deg, J_cross %g", j_axial,
-                  pitch_rad * 180.0 / 3.14159265358979323846, j_cross);
-    throw InputError(std::string("the model gives a value that is not finite at ") + point +
-                     ": the grid reaches beyond the range of the model");
-}
-
 void fill_steady(const Propeller& propeller, const SteadyOptions& options, CrossFlowTables& t,
                  ProgressLog& store, const Workers& workers) {
-    std::vector<NodeKey> nodes;
-    for (const double a : t.j_axial)
-        for (const double p : t.pitch_rad)
-            for (const double c : t.j_cross)
-                nodes.push_back({a, p, c});
-    evaluate_nodes(propeller, options, nodes, store, workers);
+    const auto nodes = grid_nodes({t.j_axial, t.pitch_rad, t.j_cross});
+    evaluate_steady_nodes(propeller, options, nodes, store, workers);
     for (const auto& n : nodes) {
         const auto& s = store.steady().at(n);
         require_finite(std::all_of(s.coefficients.begin(), s.coefficients.end(),
                                    [](double v) { return std::isfinite(v); }),
-                       n[0], n[1], n[2]);
+                       n);
         t.steady.insert(t.steady.end(), s.coefficients.begin(), s.coefficients.end());
         t.steady_status.push_back(s.converged ? rt::converged : rt::flagged);
     }
@@ -55,62 +44,16 @@ void fill_steady(const Propeller& propeller, const SteadyOptions& options, Cross
 
 void fill_unsteady(const Propeller& propeller, const SteadyOptions& options, CrossFlowTables& t,
                    ProgressLog& store, const Workers& workers) {
-    const std::size_t np = t.unsteady_pitch_rad.size(), nc = t.unsteady_j_cross.size(),
-                      nf = t.freq.size();
-    const std::size_t nodes = t.unsteady_j_axial.size() * np * nc;
-    const auto key_of = [&](std::size_t k) {
-        return NodeKey{t.unsteady_j_axial[k / (np * nc)], t.unsteady_pitch_rad[(k / nc) % np],
-                       t.unsteady_j_cross[k % nc]};
-    };
-    std::vector<NodeKey> missing; // not in the progress log of an interrupted run
-    for (std::size_t k = 0; k < nodes; ++k) {
-        const auto kept = store.unsteady().find(key_of(k));
-        if (kept == store.unsteady().end() || kept->second.status.size() != nf)
-            missing.push_back(key_of(k));
-    }
-    // A node travels as 25 nf doubles: d_alpha and d_beta (re, im of 6 per frequency), status.
-    workers.run(
-        missing.size(), 25 * nf,
-        [&](std::size_t k, double* out) {
-            const auto [ja, p, jc] = missing[k];
-            const OperatingPoint op = reference_operating_point(ja, p, jc);
-            constexpr InflowAngle both[2] = {InflowAngle::alpha, InflowAngle::beta};
-            const auto derivatives = unsteady_derivatives(propeller, op, both, t.freq, options);
-            const auto &a = derivatives[0], &b = derivatives[1];
-            for (std::size_t f = 0; f < nf; ++f) {
-                require_finite(all_finite(a.derivatives[f]) && all_finite(b.derivatives[f]), ja, p,
-                               jc);
-                for (std::size_t c = 0; c < 6; ++c) {
-                    const std::size_t at = 2 * (6 * f + c);
-                    out[at] = a.derivatives[f][c].real();
-                    out[at + 1] = a.derivatives[f][c].imag();
-                    out[12 * nf + at] = b.derivatives[f][c].real();
-                    out[12 * nf + at + 1] = b.derivatives[f][c].imag();
-                }
-                out[24 * nf + f] = a.converged() && b.converged() ? rt::converged : rt::flagged;
-            }
-        },
-        [&](std::size_t k, const double* in) {
-            UnsteadyNode node;
-            for (std::size_t i = 0; i < 6 * nf; ++i) {
-                node.d_alpha.emplace_back(in[2 * i], in[2 * i + 1]);
-                node.d_beta.emplace_back(in[12 * nf + 2 * i], in[12 * nf + 2 * i + 1]);
-            }
-            for (std::size_t f = 0; f < nf; ++f)
-                node.status.push_back(static_cast<std::uint8_t>(in[24 * nf + f]));
-            store.append(missing[k], node);
-        });
-    t.d_alpha.assign(nodes * nf * 6, {});
-    t.d_beta.assign(nodes * nf * 6, {});
-    t.unsteady_status.assign(nodes * nf, rt::not_computed);
-    for (std::size_t k = 0; k < nodes; ++k) {
-        const UnsteadyNode& node = store.unsteady().at(key_of(k));
-        std::copy(node.d_alpha.begin(), node.d_alpha.end(),
-                  t.d_alpha.begin() + static_cast<long>(k * nf * 6));
-        std::copy(node.d_beta.begin(), node.d_beta.end(),
-                  t.d_beta.begin() + static_cast<long>(k * nf * 6));
-        std::copy(node.status.begin(), node.status.end(),
-                  t.unsteady_status.begin() + static_cast<long>(k * nf));
+    const auto nodes = grid_nodes({t.unsteady_j_axial, t.unsteady_pitch_rad, t.unsteady_j_cross});
+    evaluate_unsteady_nodes(propeller, options, t.freq, nodes, store, workers);
+    t.d_alpha.clear();
+    t.d_beta.clear();
+    t.unsteady_status.clear();
+    for (const auto& n : nodes) {
+        const UnsteadyNode& node = store.unsteady().at(n);
+        t.d_alpha.insert(t.d_alpha.end(), node.d_alpha.begin(), node.d_alpha.end());
+        t.d_beta.insert(t.d_beta.end(), node.d_beta.begin(), node.d_beta.end());
+        t.unsteady_status.insert(t.unsteady_status.end(), node.status.begin(), node.status.end());
     }
 }
 
@@ -134,7 +77,7 @@ AchievedError measure_achieved_error(const Propeller& propeller, const SteadyOpt
     std::vector<NodeKey> where(static_cast<std::size_t>(std::max(points, 0)));
     for (auto& w : where)
         w = {uniform(t.j_axial), uniform(t.pitch_rad), uniform(t.j_cross)};
-    evaluate_nodes(propeller, options, where, store, workers);
+    evaluate_steady_nodes(propeller, options, where, store, workers);
     AchievedError e;
     for (std::size_t k = 0; k < where.size(); ++k) {
         const ReferenceSample& direct = store.steady().at(where[k]);
@@ -156,6 +99,82 @@ AchievedError measure_achieved_error(const Propeller& propeller, const SteadyOpt
     return e;
 }
 
+// The derivative tables against the model at `points` random points of their box, (J_axial,
+// pitch, J_cross) and freq, each point at its own frequency (seeded; not kept in the store, whose
+// unsteady nodes hold the table's frequencies): the complex modulus of each error over the
+// component's scale (t.unsteady_scale), d_alpha and d_beta apart.
+std::array<AchievedError, 2> measure_unsteady_error(const Propeller& propeller,
+                                                    const SteadyOptions& options,
+                                                    const CrossFlowTables& t, int points,
+                                                    const Workers& workers) {
+    std::array<rt::LookupTable, 2> tables;
+    for (int d = 0; d < 2; ++d) {
+        rt::LookupTable& table = tables[d];
+        table.dimensions = 4;
+        table.axes[0] = rt::GridAxis(t.unsteady_j_axial);
+        table.axes[1] = rt::GridAxis(t.unsteady_pitch_rad);
+        table.axes[2] = rt::GridAxis(t.unsteady_j_cross);
+        table.axes[3] = rt::GridAxis(t.freq);
+        table.components = 12; // re, im of each of 6, as std::complex lays them out
+        const auto& values = d == 0 ? t.d_alpha : t.d_beta;
+        for (const auto& v : values) {
+            table.values.push_back(v.real());
+            table.values.push_back(v.imag());
+        }
+        table.status = t.unsteady_status;
+    }
+    std::mt19937_64 random(20261218);
+    const auto uniform = [&](const std::vector<double>& axis) {
+        return std::uniform_real_distribution<double>(axis.front(), axis.back())(random);
+    };
+    std::vector<std::array<double, 4>> where(static_cast<std::size_t>(std::max(points, 0)));
+    for (auto& w : where)
+        w = {uniform(t.unsteady_j_axial), uniform(t.unsteady_pitch_rad),
+             uniform(t.unsteady_j_cross), uniform(t.freq)};
+    // A point travels as 25 doubles: d_alpha and d_beta (re, im of 6), stalled.
+    std::vector<std::array<double, 25>> direct(where.size());
+    workers.run(
+        where.size(), 25,
+        [&](std::size_t k, double* out) {
+            const auto& [ja, p, jc, f] = where[k];
+            const OperatingPoint op = reference_operating_point(ja, p, jc);
+            constexpr InflowAngle both[2] = {InflowAngle::alpha, InflowAngle::beta};
+            const double freq[1] = {f};
+            const auto r = unsteady_derivatives(propeller, op, both, freq, options);
+            for (int d = 0; d < 2; ++d)
+                for (std::size_t c = 0; c < 6; ++c) {
+                    out[12 * d + 2 * c] = r[d].derivatives[0][c].real();
+                    out[12 * d + 2 * c + 1] = r[d].derivatives[0][c].imag();
+                }
+            out[24] = ring_stalled_at_075R(propeller, op) ? 1.0 : 0.0;
+        },
+        [&](std::size_t k, const double* in) { std::copy(in, in + 25, direct[k].begin()); });
+    std::array<AchievedError, 2> e; // summed in the order of the points: the same on every run
+    for (std::size_t k = 0; k < where.size(); ++k) {
+        const auto& in = direct[k];
+        const int regime = in[24] != 0.0 ? 1 : 0;
+        for (int d = 0; d < 2; ++d) {
+            double interpolated[12];
+            tables[d].evaluate(where[k].data(), interpolated, false, nullptr);
+            ++e[d].samples[regime];
+            for (std::size_t c = 0; c < 6; ++c) {
+                const double error = std::abs(std::complex<double>(
+                                         interpolated[2 * c] - in[12 * d + 2 * c],
+                                         interpolated[2 * c + 1] - in[12 * d + 2 * c + 1])) /
+                                     t.unsteady_scale[c];
+                e[d].max[regime][c] = std::max(e[d].max[regime][c], error);
+                e[d].rms[regime][c] += error * error;
+            }
+        }
+    }
+    for (auto& per_derivative : e)
+        for (int regime = 0; regime < 2; ++regime)
+            for (auto& r : per_derivative.rms[regime])
+                r = per_derivative.samples[regime] ? std::sqrt(r / per_derivative.samples[regime])
+                                                   : 0.0;
+    return e;
+}
+
 // The phases of a generation, every evaluation kept in store.
 void generate_into(const Propeller& propeller, const GridSpec& grid, const std::string& output,
                    const TableProvenance& provenance, const GenerateSettings& settings,
@@ -174,8 +193,10 @@ void generate_into(const Propeller& propeller, const GridSpec& grid, const std::
         placement.axes = {grid.j_axial, grid.pitch_rad, grid.j_cross};
         if (grid.target_error > 0.0) {
             say("placing breakpoints");
-            placement = place_breakpoints(propeller, options, placement.axes, grid.target_error,
-                                          grid.max_points, store, workers);
+            const auto model =
+                steady_placement_model(propeller, options, placement.axes, store, workers);
+            placement =
+                place_breakpoints(model, placement.axes, grid.target_error, grid.max_points);
             report.placement_evaluations = static_cast<long>(store.steady().size());
             report.budget_reached = placement.budget_reached;
         }
@@ -195,17 +216,36 @@ void generate_into(const Propeller& propeller, const GridSpec& grid, const std::
     }
     if (grid.unsteady) {
         const auto unsteady_start = Clock::now();
-        say("filling the unsteady tables");
-        t.unsteady_j_axial = grid.j_axial;
-        t.unsteady_pitch_rad = grid.pitch_rad;
-        t.unsteady_j_cross = grid.j_cross;
-        t.freq = grid.freq;
         SteadyOptions unsteady_options = options;
         unsteady_options.integration.tolerance = grid.unsteady_tolerance;
+        t.freq = grid.freq;
+        t.unsteady_target_error = grid.unsteady_target_error;
+        Placement placement;
+        placement.axes = {grid.j_axial, grid.pitch_rad, grid.j_cross};
+        if (grid.unsteady_target_error > 0.0) {
+            say("placing the unsteady breakpoints");
+            const std::size_t before = store.unsteady().size();
+            const auto model = unsteady_placement_model(propeller, unsteady_options, t.freq,
+                                                        placement.axes, store, workers);
+            placement = place_breakpoints(model, placement.axes, grid.unsteady_target_error,
+                                          grid.unsteady_max_points / t.freq.size());
+            report.unsteady_placement_evaluations =
+                static_cast<long>(store.unsteady().size() - before);
+            report.unsteady_budget_reached = placement.budget_reached;
+        }
+        t.unsteady_j_axial = placement.axes[0];
+        t.unsteady_pitch_rad = placement.axes[1];
+        t.unsteady_j_cross = placement.axes[2];
+        say("filling the unsteady tables");
         fill_unsteady(propeller, unsteady_options, t, store, workers);
+        t.unsteady_scale = unsteady_scales(t.d_alpha, t.d_beta);
         report.unsteady_points = static_cast<long>(t.unsteady_status.size());
         report.flagged_points += std::count(t.unsteady_status.begin(), t.unsteady_status.end(),
                                             static_cast<std::uint8_t>(rt::flagged));
+        say("measuring the unsteady tables' error");
+        t.achieved_unsteady = measure_unsteady_error(propeller, unsteady_options, t,
+                                                     settings.unsteady_error_points, workers);
+        report.achieved_unsteady = t.achieved_unsteady;
         report.unsteady_seconds = seconds_since(unsteady_start);
     }
     // Rank 0 writes; every rank learns whether it could.

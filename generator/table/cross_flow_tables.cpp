@@ -46,4 +46,18 @@ std::array<double, 6> component_ranges(const std::vector<double>& values,
     return range;
 }
 
+std::array<double, 6> unsteady_scales(const std::vector<std::complex<double>>& d_alpha,
+                                      const std::vector<std::complex<double>>& d_beta) {
+    std::array<double, 6> scale{};
+    for (const auto* d : {&d_alpha, &d_beta})
+        for (std::size_t i = 0; i < d->size(); ++i)
+            scale[i % 6] = std::max(scale[i % 6], std::abs((*d)[i]));
+    for (const std::size_t pair : {1, 4})
+        scale[pair] = scale[pair + 1] = std::max(scale[pair], scale[pair + 1]);
+    const double largest = *std::max_element(scale.begin(), scale.end());
+    for (auto& s : scale)
+        s = std::max({s, 1e-6 * largest, 1e-300});
+    return scale;
+}
+
 } // namespace propload

@@ -28,6 +28,9 @@ struct CrossFlowTables {
     double target_error = 0.0; // 0: the axes as given
     std::array<double, 6> component_range{};
     AchievedError achieved;
+    double unsteady_target_error = 0.0;             // 0: the grid's axes as given
+    std::array<double, 6> unsteady_scale{};         // unsteady_scales of d_alpha and d_beta
+    std::array<AchievedError, 2> achieved_unsteady; // d_alpha, d_beta
 };
 
 using NodeKey = std::array<double, 3>; // a node of the steady table: (J_axial, pitch, J_cross)
@@ -49,5 +52,12 @@ ReferenceSample reference_sample(const Propeller& propeller, const SteadyOptions
 // 1e-6 of the largest is raised to that floor (a component zero by symmetry).
 std::array<double, 6> component_ranges(const std::vector<double>& values,
                                        bool in_plane_pairs_turn = true);
+
+// The scale of each component of the unsteady derivatives: its largest complex modulus in
+// d_alpha and d_beta ([point][6]) together, the in-plane pairs pooled (they turn into each other
+// with the direction of the cross-flow), raised to 1e-6 of the largest (a component zero by
+// symmetry).
+std::array<double, 6> unsteady_scales(const std::vector<std::complex<double>>& d_alpha,
+                                      const std::vector<std::complex<double>>& d_beta);
 
 } // namespace propload

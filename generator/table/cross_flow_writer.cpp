@@ -70,19 +70,22 @@ void write_dataset(hid_t group, const char* name, hid_t file_type, hid_t memory_
         hdf5::write_string_attribute(d.get(), "components", "CFx CFy CFz CMx CMy CMz");
 }
 
-void write_achieved_error(hid_t file, const CrossFlowTables& t) {
-    Id d(H5Dopen2(file, v1::steady_coefficients, H5P_DEFAULT), H5Dclose);
-    hdf5::write_number_attribute(d.get(), v2::attr_target_error, H5T_NATIVE_DOUBLE, &t.target_error,
+// On a dataset: the placement's target, each component's range (or scale), and the error
+// achieved at random points.
+void write_achieved_error(hid_t file, const char* dataset, double target_error,
+                          const std::array<double, 6>& range, const AchievedError& achieved) {
+    Id d(H5Dopen2(file, dataset, H5P_DEFAULT), H5Dclose);
+    hdf5::write_number_attribute(d.get(), v2::attr_target_error, H5T_NATIVE_DOUBLE, &target_error,
                                  1);
-    hdf5::write_number_attribute(d.get(), v2::attr_component_range, H5T_NATIVE_DOUBLE,
-                                 t.component_range.data(), 6);
+    hdf5::write_number_attribute(d.get(), v2::attr_component_range, H5T_NATIVE_DOUBLE, range.data(),
+                                 6);
     for (int regime = 0; regime < 2; ++regime) {
         hdf5::write_number_attribute(d.get(), v2::attr_achieved_samples[regime], H5T_NATIVE_INT,
-                                     &t.achieved.samples[regime], 1);
+                                     &achieved.samples[regime], 1);
         hdf5::write_number_attribute(d.get(), v2::attr_achieved_rms[regime], H5T_NATIVE_DOUBLE,
-                                     t.achieved.rms[regime].data(), 6);
+                                     achieved.rms[regime].data(), 6);
         hdf5::write_number_attribute(d.get(), v2::attr_achieved_max[regime], H5T_NATIVE_DOUBLE,
-                                     t.achieved.max[regime].data(), 6);
+                                     achieved.max[regime].data(), 6);
     }
 }
 
@@ -103,7 +106,8 @@ void write_file(const std::string& path, const GridSpec& grid, const TableProven
                       t.steady.data());
         write_dataset(group.get(), "status", H5T_STD_U8LE, H5T_NATIVE_UINT8, scales, false,
                       t.steady_status.data());
-        write_achieved_error(f, t);
+        write_achieved_error(f, v1::steady_coefficients, t.target_error, t.component_range,
+                             t.achieved);
     }
     if (grid.unsteady) {
         Id group(H5Gcreate2(f, v1::unsteady_group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
@@ -116,6 +120,10 @@ void write_file(const std::string& path, const GridSpec& grid, const TableProven
         write_dataset(group.get(), "d_beta", type.get(), type.get(), scales, true, t.d_beta.data());
         write_dataset(group.get(), "status", H5T_STD_U8LE, H5T_NATIVE_UINT8, scales, false,
                       t.unsteady_status.data());
+        write_achieved_error(f, v1::unsteady_d_alpha, t.unsteady_target_error, t.unsteady_scale,
+                             t.achieved_unsteady[0]);
+        write_achieved_error(f, v1::unsteady_d_beta, t.unsteady_target_error, t.unsteady_scale,
+                             t.achieved_unsteady[1]);
     }
     hdf5::write_number_attribute(f, v1::attr_complete, H5T_NATIVE_INT, &complete, 1);
     check(H5Fclose(file.release()), "closing the file");

@@ -140,6 +140,10 @@ void read_cross_flow_axes(const XmlDocument& doc, GridSpec& spec) {
     if (spec.target_error > 0.0 &&
         spec.j_axial.size() * spec.pitch_rad.size() * spec.j_cross.size() > spec.max_points)
         doc.fail(doc.root(), "maxPoints is below the points of the axes given");
+    if (spec.unsteady_target_error > 0.0 &&
+        spec.j_axial.size() * spec.pitch_rad.size() * spec.j_cross.size() * spec.freq.size() >
+            spec.unsteady_max_points)
+        doc.fail(doc.root(), "unsteadyMaxPoints is below the points of the axes given");
 }
 
 } // namespace
@@ -187,6 +191,19 @@ GridSpec read_grid_spec(const std::string& path) {
                 doc.fail(options, "maxPoints must lie in [8, 10^7]");
             spec.max_points = static_cast<std::size_t>(n);
         }
+        if (doc.has_attribute(options, "unsteadyTargetError")) {
+            spec.unsteady_target_error = doc.number(options, "unsteadyTargetError");
+            if (!(spec.unsteady_target_error == 0.0 ||
+                  (spec.unsteady_target_error >= 1e-5 && spec.unsteady_target_error <= 0.5)))
+                doc.fail(options,
+                         "unsteadyTargetError must be 0 (axes as given) or lie in [1e-5, 0.5]");
+        }
+        if (doc.has_attribute(options, "unsteadyMaxPoints")) {
+            const double n = doc.number(options, "unsteadyMaxPoints");
+            if (!(n >= 16 && n <= static_cast<double>(rt::max_table_points)))
+                doc.fail(options, "unsteadyMaxPoints must lie in [16, 10^7]");
+            spec.unsteady_max_points = static_cast<std::size_t>(n);
+        }
     }
 
     std::map<std::string, std::vector<double>*> axes{
@@ -214,9 +231,11 @@ GridSpec read_grid_spec(const std::string& path) {
         read_cross_flow_axes(doc, spec);
         return spec;
     }
-    if (spec.target_error > 0.0)
-        doc.fail(doc.root(), "targetError needs the axes of format version 2 (J_axial, "
-                             "pitch_deg, J_cross)");
+    if (spec.target_error > 0.0 || spec.unsteady_target_error > 0.0)
+        doc.fail(doc.root(),
+                 std::string(spec.target_error > 0.0 ? "targetError" : "unsteadyTargetError") +
+                     " needs the axes of format version 2 (J_axial, pitch_deg, "
+                     "J_cross)");
     require(spec.advance_ratio, "J", "");
     require(spec.pitch_rad, "pitch_deg", "");
     require(spec.alpha_rad, "alpha_deg", "");

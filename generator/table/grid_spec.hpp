@@ -20,6 +20,11 @@
 //                    most E of each component's range (0: the axes as given); the axes given
 //                    are the start, and the unsteady tables keep them
 //   maxPoints="N"    budget of steady points for the placement (default 200000)
+//   unsteadyTargetError="E"  the same for the unsteady tables' axes (J_axial, pitch, J_cross;
+//                    freq stays as given), each component relative to its largest modulus (0:
+//                    the grid's axes as given)
+//   unsteadyMaxPoints="N"    budget of points of each unsteady table, freq included (default
+//                    200000)
 #include <string>
 #include <vector>
 
@@ -32,6 +37,8 @@ struct GridSpec {
     std::vector<double> j_axial, j_cross; // version 2, with pitch_rad and freq
     double target_error = 0.0;
     std::size_t max_points = 200000;
+    double unsteady_target_error = 0.0;
+    std::size_t unsteady_max_points = 200000;
     double tolerance = 1e-4;
     double unsteady_tolerance = 1e-4; // option unsteadyTolerance; tolerance when not given
     bool phase_lag = false;

@@ -17,6 +17,7 @@ struct GenerateSettings {
     bool progress = true;             // on a terminal: points done of total, rate, ETA
     int error_samples = 64;           // version 1: cell centres of the error estimate
     int achieved_error_points = 2000; // version 2: random points of the achieved error
+    int unsteady_error_points = 200;  // version 2: the same for the unsteady tables
 };
 
 struct GenerateReport {
@@ -31,6 +32,9 @@ struct GenerateReport {
     long resumed_evaluations = 0;   // taken back from the progress log (--resume)
     bool budget_reached = false;    // placement stopped at the grid's maxPoints
     AchievedError achieved;
+    long unsteady_placement_evaluations = 0; // unsteady nodes computed to place its breakpoints
+    bool unsteady_budget_reached = false;    // stopped at the grid's unsteadyMaxPoints
+    std::array<AchievedError, 2> achieved_unsteady; // d_alpha, d_beta
 };
 
 GenerateReport generate_table(const Propeller& propeller, const GridSpec& grid,

@@ -28,7 +28,8 @@ namespace {
 
 const auto work = std::filesystem::temp_directory_path() / "propload_test_cross_flow";
 
-std::string generated(const GridSpec& grid, const std::string& name, int error_points = 0) {
+std::string generated(const GridSpec& grid, const std::string& name, int error_points = 0,
+                      int unsteady_error_points = 0) {
     std::filesystem::create_directories(work);
     const auto path = (work / name).string();
     TableProvenance p;
@@ -36,6 +37,7 @@ std::string generated(const GridSpec& grid, const std::string& name, int error_p
     GenerateSettings s;
     s.progress = false;
     s.achieved_error_points = error_points;
+    s.unsteady_error_points = unsteady_error_points;
     generate_cross_flow_table(test::bundled_case("thesis_listing31"), grid, path, p, s);
     return path;
 }
@@ -229,6 +231,73 @@ BOOST_AUTO_TEST_CASE(placed_breakpoints_meet_their_target_at_fresh_points) {
     // CFx within the target of its scale (its range over the box is about its magnitude).
     BOOST_TEST(worst < 0.01 * 2.0 * range);
     propload_rt_close(t);
+}
+
+// The worst error of both derivatives at random points of the small grid's box with the
+// cross-flow in a random direction, against the direct model, over each component's largest
+// modulus at those points (the in-plane pairs pooled).
+double unsteady_error_at_random_points(const std::string& path, int points) {
+    propload_rt_table* t = nullptr;
+    char err[512];
+    BOOST_REQUIRE_MESSAGE(propload_rt_open(path.c_str(), &t, err, sizeof err) == 0, err);
+    const Propeller& prop = test::bundled_case("thesis_listing31");
+    SteadyOptions options;
+    options.integration.tolerance = 1e-3; // the grid's unsteadyTolerance
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<std::array<std::complex<double>, 6>> direct, looked_up;
+    for (int k = 0; k < points; ++k) {
+        const auto d = direction_of(1.6 * u(rng), (20 + 10 * u(rng)) * test::deg, 1.2 * u(rng),
+                                    6.283 * u(rng));
+        const double freq[1] = {u(rng)};
+        constexpr InflowAngle both[2] = {InflowAngle::alpha, InflowAngle::beta};
+        const auto r =
+            unsteady_derivatives(prop, {d.J, d.pitch, d.alpha, d.beta}, both, freq, options);
+        double re[2][6], im[2][6];
+        BOOST_TEST(propload_rt_unsteady_derivatives(t, d.J, d.pitch, d.alpha, d.beta, freq[0],
+                                                    re[0], im[0], re[1], im[1]) == 0u);
+        for (int w = 0; w < 2; ++w) {
+            direct.emplace_back();
+            looked_up.emplace_back();
+            for (int j = 0; j < 6; ++j) {
+                direct.back()[j] = r[w].derivatives[0][j];
+                looked_up.back()[j] = {re[w][j], im[w][j]};
+            }
+        }
+    }
+    propload_rt_close(t);
+    std::array<double, 6> scale{};
+    for (const auto& d : direct)
+        for (int j = 0; j < 6; ++j)
+            scale[j] = std::max(scale[j], std::abs(d[j]));
+    for (const int pair : {1, 4})
+        scale[pair] = scale[pair + 1] = std::max(scale[pair], scale[pair + 1]);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < direct.size(); ++k)
+        for (int j = 0; j < 6; ++j)
+            worst = std::max(worst, std::abs(looked_up[k][j] - direct[k][j]) / scale[j]);
+    return worst;
+}
+
+BOOST_AUTO_TEST_CASE(placed_unsteady_breakpoints_meet_their_target_at_fresh_points) {
+    auto grid = read_grid_spec(test::source_path("tests/data/cross_flow_small.grid.xml"));
+    grid.steady = false;
+    grid.unsteady_target_error = 0.02;
+    const auto path = generated(grid, "placed_unsteady.h5", 0, 20);
+    rt::TableSet set;
+    BOOST_REQUIRE_EQUAL(rt::load_table_file(path, set), "");
+    const auto& axes = set.get(rt::TableKind::d_alpha)->axes;
+    BOOST_TEST(axes[0].size() + axes[1].size() + axes[2].size() > 12u); // beyond the 5 + 2 + 5
+    BOOST_TEST(axes[3].size() == 2u);                                   // freq as given
+    const double given = unsteady_error_at_random_points(small_table(), 30);
+    const double placed = unsteady_error_at_random_points(path, 30);
+    BOOST_TEST_MESSAGE("unsteady error at random points: axes as given "
+                       << given << ", placed for 0.02: " << placed);
+    // Within twice the target (its scale is the largest modulus over the whole grid, this test's
+    // the largest at the points; the three axes' errors add in a cell), where the axes given
+    // are not: the test can fail.
+    BOOST_TEST(given > 0.04);
+    BOOST_TEST(placed < 0.04);
 }
 
 BOOST_AUTO_TEST_CASE(grid_specs_of_two_versions_do_not_mix) {
