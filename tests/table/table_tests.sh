@@ -60,7 +60,7 @@ resume_v2)
   cat resume.txt
   grep -Eq "[1-9][0-9]* model evaluations taken from killed.h5.progress" resume.txt || fail "resume took nothing from the progress log"
   [[ ! -e killed.h5.progress ]] || fail "the progress log is left after the table was written"
-  for d in /steady/J_axial /steady/pitch /steady/J_cross /steady/coefficients /steady/status /unsteady/d_alpha /unsteady/d_beta /unsteady/status; do
+  for d in /steady/J_axial /steady/pitch /steady/J_cross /steady/coefficients /steady/status /unsteady/J_axial /unsteady/pitch /unsteady/J_cross /unsteady/d_alpha /unsteady/d_beta /unsteady/status; do
     h5diff full.h5 killed.h5 "$d" || fail "resumed $d differs"
   done
   ;;
@@ -200,7 +200,7 @@ mpi)
   mpirun -np 2 "$mpi_propload" generate --case "$thesis" --grid "$v2" -o ranks2.h5 --quiet --error-points 100
   "$propload" inspect ranks2.h5 --check >/dev/null || fail "the MPI table of format 2 is not valid"
   [[ ! -e ranks2.h5.progress ]] || fail "the MPI run left its progress log"
-  for d in /steady/J_axial /steady/pitch /steady/J_cross /steady/coefficients /steady/status /unsteady/d_alpha /unsteady/d_beta /unsteady/status; do
+  for d in /steady/J_axial /steady/pitch /steady/J_cross /steady/coefficients /steady/status /unsteady/J_axial /unsteady/pitch /unsteady/J_cross /unsteady/d_alpha /unsteady/d_beta /unsteady/status; do
     h5diff threads2.h5 ranks2.h5 "$d" || fail "format 2: $d differs between threads and 2 MPI ranks"
   done
   ;;

@@ -282,7 +282,8 @@ double unsteady_error_at_random_points(const std::string& path, int points) {
 BOOST_AUTO_TEST_CASE(placed_unsteady_breakpoints_meet_their_target_at_fresh_points) {
     auto grid = read_grid_spec(test::source_path("tests/data/cross_flow_small.grid.xml"));
     grid.steady = false;
-    grid.unsteady_target_error = 0.02;
+    const double target = 0.03;
+    grid.unsteady_target_error = target;
     const auto path = generated(grid, "placed_unsteady.h5", 0, 20);
     rt::TableSet set;
     BOOST_REQUIRE_EQUAL(rt::load_table_file(path, set), "");
@@ -292,12 +293,12 @@ BOOST_AUTO_TEST_CASE(placed_unsteady_breakpoints_meet_their_target_at_fresh_poin
     const double given = unsteady_error_at_random_points(small_table(), 30);
     const double placed = unsteady_error_at_random_points(path, 30);
     BOOST_TEST_MESSAGE("unsteady error at random points: axes as given "
-                       << given << ", placed for 0.02: " << placed);
+                       << given << ", placed for " << target << ": " << placed);
     // Within twice the target (its scale is the largest modulus over the whole grid, this test's
     // the largest at the points; the three axes' errors add in a cell), where the axes given
     // are not: the test can fail.
-    BOOST_TEST(given > 0.04);
-    BOOST_TEST(placed < 0.04);
+    BOOST_TEST(given > 2.0 * target);
+    BOOST_TEST(placed < 2.0 * target);
 }
 
 BOOST_AUTO_TEST_CASE(grid_specs_of_two_versions_do_not_mix) {
