@@ -39,6 +39,7 @@ void fill_steady(const Propeller& propeller, const SteadyOptions& options, Cross
         t.steady.insert(t.steady.end(), s.coefficients.begin(), s.coefficients.end());
         t.steady_status.push_back(s.converged ? rt::converged : rt::flagged);
     }
+    if (!options.phase_lag) zero_by_mirror_symmetry(t);
     t.component_range = component_ranges(t.steady);
 }
 
@@ -55,6 +56,7 @@ void fill_unsteady(const Propeller& propeller, const SteadyOptions& options, Cro
         t.d_beta.insert(t.d_beta.end(), node.d_beta.begin(), node.d_beta.end());
         t.unsteady_status.insert(t.unsteady_status.end(), node.status.begin(), node.status.end());
     }
+    if (!options.phase_lag) zero_by_mirror_symmetry(t);
 }
 
 // The steady table against the model at `points` random points of its box (seeded, so the same

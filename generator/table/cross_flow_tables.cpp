@@ -46,6 +46,19 @@ std::array<double, 6> component_ranges(const std::vector<double>& values,
     return range;
 }
 
+void zero_by_mirror_symmetry(CrossFlowTables& t) {
+    constexpr bool odd_in_beta[6] = {false, true, false, false, true, false}; // CFy, CMy
+    for (std::size_t i = 0; i < t.steady.size(); ++i) {
+        if (odd_in_beta[i % 6]) t.steady[i] = 0.0;
+    }
+    for (std::size_t i = 0; i < t.d_alpha.size(); ++i) {
+        if (odd_in_beta[i % 6])
+            t.d_alpha[i] = 0.0;
+        else
+            t.d_beta[i] = 0.0;
+    }
+}
+
 std::array<double, 6> unsteady_scales(const std::vector<std::complex<double>>& d_alpha,
                                       const std::vector<std::complex<double>>& d_beta) {
     std::array<double, 6> scale{};

@@ -53,6 +53,14 @@ ReferenceSample reference_sample(const Propeller& propeller, const SteadyOptions
 std::array<double, 6> component_ranges(const std::vector<double>& values,
                                        bool in_plane_pairs_turn = true);
 
+// Without phase lag the reference frame (cross-flow along +z, beta = 0) is a mirror plane of the
+// disk: CFy and CMy of the steady loads and of d/dalpha are zero, and so are CFx, CFz, CMx and
+// CMz of d/dbeta (even functions of beta). The integrals give them as round-off (1e-18 of the
+// others); the tables store them as exact zeros, which the runtime then neither reads nor
+// blends (rt::LookupTable::prepare). With phase lag the plane is no mirror, and nothing is
+// changed.
+void zero_by_mirror_symmetry(CrossFlowTables& t);
+
 // The scale of each component of the unsteady derivatives: its largest complex modulus in
 // d_alpha and d_beta ([point][6]) together, the in-plane pairs pooled (they turn into each other
 // with the direction of the cross-flow), raised to 1e-6 of the largest (a component zero by

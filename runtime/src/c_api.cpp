@@ -113,7 +113,7 @@ unsigned velocity_lookup(const propload_rt_table* t, unsigned* hints, double pit
 [[gnu::noinline]] unsigned blend_derivative(const LookupTable& table,
                                             const propload::rt::CellPosition* cell,
                                             double* reference) {
-    return propload::rt::blend_cell<4, 12>(table, cell, reference);
+    return propload::rt::blend_components<4, 12>(table, cell, reference);
 }
 
 void copy_split(const double* interleaved, double* re, double* im) {

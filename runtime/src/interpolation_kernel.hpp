@@ -45,7 +45,8 @@ inline void blend_from(const double* v, const std::size_t* offset, const double*
     }
 }
 
-// The cell's corners blended, and whether one of non-zero weight is flagged.
+// The cell's corners blended (the C values stored per point), and whether one of non-zero
+// weight is flagged.
 template <std::size_t D, std::size_t C>
 inline unsigned blend_cell(const LookupTable& t, const CellPosition* p, double* out) {
     std::size_t base = 0, stride = 1, step[D];
@@ -64,6 +65,33 @@ inline unsigned blend_cell(const LookupTable& t, const CellPosition* p, double* 
     if ((t.clean_cells.empty() || !t.clean_cells[base]) && corner_flagged<D>(t, base, step, u))
         return PROPLOAD_RT_FLAGGED_POINT;
     return 0;
+}
+
+// The cell blended into all C components of the table, of which S are stored (the others are
+// zero at every point, LookupTable::prepare).
+template <std::size_t D, std::size_t S, std::size_t C>
+inline unsigned blend_stored(const LookupTable& t, const CellPosition* p, double* out) {
+    if constexpr (S == C) {
+        return blend_cell<D, C>(t, p, out);
+    } else {
+        double stored[S];
+        const unsigned flags = blend_cell<D, S>(t, p, stored);
+        for (std::size_t c = 0; c < C; ++c)
+            out[c] = 0.0;
+        for (std::size_t k = 0; k < S; ++k)
+            out[t.stored_component[k]] = stored[k];
+        return flags;
+    }
+}
+
+// blend_stored for the count t stores (one predictable branch): the counts prepare() compacts to.
+template <std::size_t D, std::size_t C>
+inline unsigned blend_components(const LookupTable& t, const CellPosition* p, double* out) {
+    if (t.stored_components == 4) return blend_stored<D, 4, C>(t, p, out);
+    if constexpr (C == 12) {
+        if (t.stored_components == 8) return blend_stored<D, 8, C>(t, p, out);
+    }
+    return blend_stored<D, C, C>(t, p, out);
 }
 
 // A query with a coordinate outside its axis, or NaN: out of line, so that the common case
@@ -105,7 +133,7 @@ inline unsigned interpolate(const LookupTable& t, const double* x, double* out, 
             out[c] = std::numeric_limits<double>::quiet_NaN();
         return flags;
     }
-    return flags | blend_cell<D, C>(t, p, out);
+    return flags | blend_components<D, C>(t, p, out);
 }
 
 } // namespace propload::rt

@@ -90,8 +90,9 @@ std::vector<unsigned char> to_rt_binary(const TableSet& set) {
         }
         w.bytes.insert(w.bytes.end(), t->status.begin(), t->status.end());
         w.pad8();
-        for (const double v : t->values)
-            w.put(v);
+        for (std::size_t p = 0; p < t->status.size(); ++p) // every component, stored or not
+            for (std::size_t c = 0; c < t->components; ++c)
+                w.put(t->value(p, c));
     }
     const std::uint64_t total = w.bytes.size() + sizeof(std::uint64_t);
     std::memcpy(w.bytes.data() + size_offset, &total, sizeof total);

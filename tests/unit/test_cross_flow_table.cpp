@@ -301,6 +301,29 @@ BOOST_AUTO_TEST_CASE(placed_unsteady_breakpoints_meet_their_target_at_fresh_poin
     BOOST_TEST(placed < 2.0 * target);
 }
 
+BOOST_AUTO_TEST_CASE(mirror_symmetric_components_are_exact_zeros_without_phase_lag) {
+    // The reference frame is a mirror plane: the generator stores CFy and CMy (steady, d/dalpha)
+    // and the other four of d/dbeta as exact zeros, which the runtime drops. With phase lag the
+    // plane is no mirror (CFy != 0 in the reference frame, the thesis's fig. 4.6) and every
+    // component is kept.
+    rt::TableSet set;
+    BOOST_REQUIRE_EQUAL(rt::load_table_file(small_table(), set), "");
+    BOOST_TEST(set.get(rt::TableKind::steady)->stored_components == 4u);
+    BOOST_TEST(set.get(rt::TableKind::d_alpha)->stored_components == 8u);
+    BOOST_TEST(set.get(rt::TableKind::d_beta)->stored_components == 4u);
+    auto grid = read_grid_spec(test::source_path("tests/data/cross_flow_small.grid.xml"));
+    grid.unsteady = false;
+    grid.phase_lag = true;
+    grid.j_axial = {0.4, 0.8};
+    grid.pitch_rad = {25 * test::deg};
+    grid.j_cross = {0.4, 0.8};
+    rt::TableSet lagged;
+    BOOST_REQUIRE_EQUAL(rt::load_table_file(generated(grid, "phase_lag.h5"), lagged), "");
+    const auto& steady = *lagged.get(rt::TableKind::steady);
+    BOOST_TEST(steady.stored_components == 6u);
+    BOOST_TEST(std::abs(steady.value(3, 1)) > 1e-6); // CFy at J_axial 0.8, J_cross 0.8
+}
+
 BOOST_AUTO_TEST_CASE(grid_specs_of_two_versions_do_not_mix) {
     const auto dir = work / "grids";
     std::filesystem::create_directories(dir);

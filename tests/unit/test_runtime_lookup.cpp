@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <random>
 #include <thread>
 #include <vector>
@@ -344,8 +345,9 @@ namespace {
 
 // A format 2 table set: the steady table over (J_axial, pitch, J_cross), the derivative tables
 // over (J_axial, pitch, J_cross, freq), values a multilinear function of the coordinates; the
-// d_beta table's J_axial axis ends at j_axial_end_beta.
-propload_rt_table* cross_flow_table(double j_axial_end_beta) {
+// d_beta table's J_axial axis ends at j_axial_end_beta. With `zero`, the components that the
+// mirror symmetry of the reference frame makes zero hold it (as the generator writes them).
+rt::TableSet cross_flow_set(double j_axial_end_beta, std::optional<double> zero = std::nullopt) {
     rt::TableSet set;
     set.frame = rt::TableFrame::cross_flow;
     for (unsigned k = 0; k < rt::table_kind_count; ++k) {
@@ -364,10 +366,20 @@ propload_rt_table* cross_flow_table(double j_axial_end_beta) {
             for (const double p : b[1])
                 for (const double jc : b[2])
                     for (const double f : k == 0 ? std::vector<double>{0.0} : b[3])
-                        for (std::size_t c = 0; c < t.components; ++c)
-                            t.values.push_back(multilinear(static_cast<int>(c % 6), ja, p, jc, f));
+                        for (std::size_t c = 0; c < t.components; ++c) {
+                            const std::size_t component = k == 0 ? c : c / 2;
+                            const bool odd = component == 1 || component == 4; // CFy, CMy
+                            t.values.push_back(zero && odd == (k != 2)
+                                                   ? *zero
+                                                   : multilinear(static_cast<int>(c % 6), ja, p,
+                                                                 jc, f));
+                        }
         set.tables[k] = std::move(t);
     }
+    return set;
+}
+
+propload_rt_table* opened(const rt::TableSet& set) {
     const auto bytes = rt::to_rt_binary(set);
     propload_rt_table* table = nullptr;
     char err[256];
@@ -375,6 +387,10 @@ propload_rt_table* cross_flow_table(double j_axial_end_beta) {
         propload_rt_open_memory(bytes.data(), bytes.size(), PROPLOAD_RT_CLAMP, &table, err, 256),
         0);
     return table;
+}
+
+propload_rt_table* cross_flow_table(double j_axial_end_beta) {
+    return opened(cross_flow_set(j_axial_end_beta));
 }
 
 } // namespace
@@ -426,4 +442,51 @@ BOOST_AUTO_TEST_CASE(unsteady_nan_in_keeps_the_range_flags_of_both_derivative_ta
                    above);
         propload_rt_close(t);
     }
+}
+
+BOOST_AUTO_TEST_CASE(components_zero_everywhere_are_not_stored_and_come_back_zero) {
+    // Stored as +0.0 at every point, the mirror-symmetric components are dropped at load (4 of 6
+    // steady, 8 and 4 of 12 unsteady); as -0.0 (not +0.0 bit for bit) they are kept. Both tables
+    // then answer the same at random points in any direction, and the dropped components exactly
+    // zero in the reference frame; rt-binary written from the compacted table holds every value.
+    const auto plus = cross_flow_set(2.0, 0.0), minus = cross_flow_set(2.0, -0.0);
+    rt::TableSet loaded;
+    const auto bytes = rt::to_rt_binary(plus);
+    BOOST_REQUIRE_EQUAL(rt::from_rt_binary(bytes.data(), bytes.size(), loaded), "");
+    BOOST_TEST(loaded.get(rt::TableKind::steady)->stored_components == 4u);
+    BOOST_TEST(loaded.get(rt::TableKind::d_alpha)->stored_components == 8u);
+    BOOST_TEST(loaded.get(rt::TableKind::d_beta)->stored_components == 4u);
+    BOOST_TEST(rt::to_rt_binary(loaded) == bytes); // every component written back, as it was
+    rt::TableSet kept;
+    const auto kept_bytes = rt::to_rt_binary(minus);
+    BOOST_REQUIRE_EQUAL(rt::from_rt_binary(kept_bytes.data(), kept_bytes.size(), kept), "");
+    BOOST_TEST(kept.get(rt::TableKind::steady)->stored_components == 6u);
+    BOOST_TEST(kept.get(rt::TableKind::d_beta)->stored_components == 12u);
+    propload_rt_table *dropped = opened(plus), *full = opened(minus);
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int k = 0; k < 300; ++k) {
+        const double J = 2.0 * u(rng), pitch = 0.1 + 0.3 * u(rng), alpha = 3.0 * u(rng) - 1.5,
+                     beta = 2.0 * u(rng) - 1.0, freq = 2.5 * u(rng);
+        double a[6], b[6];
+        BOOST_TEST(propload_rt_steady(dropped, J, pitch, alpha, beta, a) ==
+                   propload_rt_steady(full, J, pitch, alpha, beta, b));
+        for (int j = 0; j < 6; ++j)
+            BOOST_TEST(a[j] == b[j]);
+        double d[2][4][6];
+        BOOST_TEST(propload_rt_unsteady_derivatives(dropped, J, pitch, alpha, beta, freq, d[0][0],
+                                                    d[0][1], d[0][2], d[0][3]) ==
+                   propload_rt_unsteady_derivatives(full, J, pitch, alpha, beta, freq, d[1][0],
+                                                    d[1][1], d[1][2], d[1][3]));
+        for (int q = 0; q < 4; ++q)
+            for (int j = 0; j < 6; ++j)
+                BOOST_TEST(d[0][q][j] == d[1][q][j]);
+        // In the reference frame (beta = 0, alpha >= 0) the dropped components are zero.
+        BOOST_TEST(propload_rt_steady(dropped, J, pitch, std::abs(alpha), 0.0, a) ==
+                   propload_rt_steady(full, J, pitch, std::abs(alpha), 0.0, b));
+        BOOST_TEST(a[1] == 0.0);
+        BOOST_TEST(a[4] == 0.0);
+    }
+    propload_rt_close(dropped);
+    propload_rt_close(full);
 }
