@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace propload {
 
@@ -11,15 +12,20 @@ namespace {
 
 // Weights on [-1, 1] for even n (Trefethen 2008, eq. 2.2 / Waldvogel 2006):
 // w_j = c_j / n (1 - sum_{k=1}^{n/2} b_k cos(2 k j pi / n) / (4 k^2 - 1)), c_0 = c_n = 1, c_j = 2
-// otherwise, b_{n/2} = 1, b_k = 2 otherwise; halved for [0, 1].
+// otherwise, b_{n/2} = 1, b_k = 2 otherwise; halved for [0, 1]. cos(2 pi k j / n) takes one of
+// n values, indexed by k j mod n: n cosines per rule instead of n^2 / 2 (which cost every
+// `propload eval` process 5 million instructions, half of an axial evaluation's).
 ClenshawCurtisRule make_rule(int n) {
     constexpr double pi = std::numbers::pi;
+    std::vector<double> cos_of_turn(static_cast<std::size_t>(n)); // cos(2 pi m / n)
+    for (int m = 0; m < n; ++m)
+        cos_of_turn[static_cast<std::size_t>(m)] = std::cos(2.0 * pi * m / n);
     ClenshawCurtisRule rule;
     for (int j = 0; j <= n; ++j) {
         double sum = 0.0;
         for (int k = 1; k <= n / 2; ++k) {
             const double b = 2 * k == n ? 1.0 : 2.0;
-            sum += b * std::cos(2.0 * k * j * pi / n) / (4.0 * k * k - 1.0);
+            sum += b * cos_of_turn[static_cast<std::size_t>(k * j % n)] / (4.0 * k * k - 1.0);
         }
         const double c = (j == 0 || j == n) ? 1.0 : 2.0;
         rule.nodes.push_back(0.5 * (1.0 - std::cos(j * pi / n)));
