@@ -20,12 +20,17 @@ ClenshawCurtisRule make_rule(int n) {
     std::vector<double> cos_of_turn(static_cast<std::size_t>(n)); // cos(2 pi m / n)
     for (int m = 0; m < n; ++m)
         cos_of_turn[static_cast<std::size_t>(m)] = std::cos(2.0 * pi * m / n);
+    std::vector<double> term(static_cast<std::size_t>(n / 2 + 1)); // b_k / (4 k^2 - 1)
+    for (int k = 1; k <= n / 2; ++k)
+        term[static_cast<std::size_t>(k)] = (2 * k == n ? 1.0 : 2.0) / (4.0 * k * k - 1.0);
     ClenshawCurtisRule rule;
     for (int j = 0; j <= n; ++j) {
         double sum = 0.0;
-        for (int k = 1; k <= n / 2; ++k) {
-            const double b = 2 * k == n ? 1.0 : 2.0;
-            sum += b * cos_of_turn[static_cast<std::size_t>(k * j % n)] / (4.0 * k * k - 1.0);
+        const int step = j % n;
+        for (int k = 1, turn = step; k <= n / 2; ++k) { // turn = k j mod n
+            sum += term[static_cast<std::size_t>(k)] * cos_of_turn[static_cast<std::size_t>(turn)];
+            turn += step;
+            if (turn >= n) turn -= n;
         }
         const double c = (j == 0 || j == n) ? 1.0 : 2.0;
         rule.nodes.push_back(0.5 * (1.0 - std::cos(j * pi / n)));
