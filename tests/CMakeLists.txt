@@ -100,6 +100,7 @@ propload_cli(grid_unknown_axis 2 "grid_unknown_axis.xml:5: unknown axis name 'ga
 propload_cli(grid_zero_step 2 "a Range needs step > 0" generate --case ${thesis} --grid ${bad}/grid_zero_step.xml -o ${CMAKE_CURRENT_BINARY_DIR}/never.h5)
 propload_cli(grid_unsteady_target_error 2 "grid_unsteady_target_error.xml:6: unsteadyTargetError must be 0" generate --case ${thesis} --grid ${bad}/grid_unsteady_target_error.xml -o ${CMAKE_CURRENT_BINARY_DIR}/never.h5)
 propload_cli(unsteady_target_error_flag 2 "--unsteady-target-error must be 0" generate --case ${thesis} --grid ${PROJECT_SOURCE_DIR}/tests/data/cross_flow_small.grid.xml --unsteady-target-error 0.7 -o ${CMAKE_CURRENT_BINARY_DIR}/never.h5)
+propload_cli(unsteady_max_points_negative 2 "--unsteady-max-points must lie in" generate --case ${thesis} --grid ${PROJECT_SOURCE_DIR}/tests/data/cross_flow_small.grid.xml --unsteady-max-points -7 -o ${CMAKE_CURRENT_BINARY_DIR}/never.h5)
 propload_cli(unsteady_target_error_needs_v2 2 "--unsteady-target-error and --unsteady-max-points need a grid of format version 2" generate --case ${thesis} --grid ${PROJECT_SOURCE_DIR}/tables/thesis_listing31_small.grid.xml --unsteady-target-error 0.05 -o ${CMAKE_CURRENT_BINARY_DIR}/never.h5)
 propload_cli(inspect_missing 2 "cannot open as HDF5" inspect ${bad}/nothere.h5 --check)
 file(GLOB grid_files ${PROJECT_SOURCE_DIR}/tables/*.grid.xml)

@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -87,7 +88,7 @@ void print_cross_flow_report(const std::string& output, const GridSpec& grid,
                      "  breakpoints placed for a target error of %g: %ld model evaluations%s\n",
                      grid.target_error, r.placement_evaluations,
                      r.budget_reached ? " (stopped at maxPoints: the target may be missed)" : "");
-    if (grid.unsteady_target_error > 0.0)
+    if (grid.unsteady && grid.unsteady_target_error > 0.0)
         std::fprintf(stderr,
                      "  unsteady breakpoints placed for a target error of %g: %ld unsteady nodes "
                      "computed%s\n",
@@ -119,12 +120,41 @@ void print_cross_flow_report(const std::string& output, const GridSpec& grid,
     }
 }
 
+namespace {
+
+// --[unsteady-]target-error and --[unsteady-]max-points, when given, checked and put in place of
+// the grid's targetError and maxPoints (or their unsteady twins).
+void override_placement(const GridSpec& grid, const std::string& grid_path,
+                        const std::string& prefix, const std::optional<double>& target,
+                        const std::optional<long>& points, long min_points, double& grid_target,
+                        std::size_t& grid_points) {
+    if (!target && !points) return;
+    const std::string target_flag = "--" + prefix + "target-error",
+                      points_flag = "--" + prefix + "max-points";
+    if (grid.format_version != 2)
+        throw InputError(grid_path + ": " + target_flag + " and " + points_flag +
+                         " need a grid of format version 2 (axes J_axial, pitch_deg, J_cross)");
+    if (target) {
+        if (!(*target == 0.0 || (*target >= 1e-5 && *target <= 0.5)))
+            throw InputError(target_flag + " must be 0 (axes as given) or lie in [1e-5, 0.5]");
+        grid_target = *target;
+    }
+    if (points) {
+        if (*points < min_points || static_cast<std::size_t>(*points) > rt::max_table_points)
+            throw InputError(points_flag + " must lie in [" + std::to_string(min_points) +
+                             ", 10^7]");
+        grid_points = static_cast<std::size_t>(*points);
+    }
+}
+
+} // namespace
+
 int run_generate(int argc, char** argv) {
     std::string case_path, grid_path, output;
     GenerateSettings settings;
     bool quiet = false, strict_geometry = false;
-    double target_error = -1.0, unsteady_target_error = -1.0;
-    long max_points = 0, unsteady_max_points = 0;
+    std::optional<double> target_error, unsteady_target_error; // given on the command line
+    std::optional<long> max_points, unsteady_max_points;
     po::options_description options("propload generate");
     options.add_options()("case", po::value(&case_path)->required(), "propeller case file (XML)")(
         "grid", po::value(&grid_path)->required(), "grid spec (XML, schemas/grid.xsd)")(
@@ -133,18 +163,20 @@ int run_generate(int argc, char** argv) {
         "resume", po::bool_switch(&settings.resume),
         "compute only the rows missing from an interrupted OUT (format version 1 grids)")(
         "quiet", po::bool_switch(&quiet), "no progress or summary")(
-        "target-error", po::value(&target_error),
+        "target-error", po::value<double>()->notifier([&](double v) { target_error = v; }),
         "place the steady breakpoints until the interpolation error is at most this fraction of "
         "each component's range (format version 2 grids; overrides the grid's targetError)")(
-        "max-points", po::value(&max_points),
+        "max-points", po::value<long>()->notifier([&](long v) { max_points = v; }),
         "budget of steady points for --target-error (overrides the grid's maxPoints)")(
         "error-points", po::value(&settings.achieved_error_points)->default_value(2000),
         "random points at which the achieved error is measured (format version 2)")(
-        "unsteady-target-error", po::value(&unsteady_target_error),
+        "unsteady-target-error",
+        po::value<double>()->notifier([&](double v) { unsteady_target_error = v; }),
         "place the unsteady tables' breakpoints until the interpolation error is at most this "
         "fraction of each component's largest modulus (format version 2 grids; overrides the "
         "grid's unsteadyTargetError)")(
-        "unsteady-max-points", po::value(&unsteady_max_points),
+        "unsteady-max-points",
+        po::value<long>()->notifier([&](long v) { unsteady_max_points = v; }),
         "budget of points of each unsteady table for --unsteady-target-error (overrides the "
         "grid's unsteadyMaxPoints)")(
         "unsteady-error-points", po::value(&settings.unsteady_error_points)->default_value(200),
@@ -161,44 +193,14 @@ int run_generate(int argc, char** argv) {
     settings.progress = !quiet;
     const auto case_file = read_case_file_warning(case_path, strict_geometry);
     auto grid = read_grid_spec(grid_path);
-    if (target_error >= 0.0 || max_points > 0) {
-        if (grid.format_version != 2)
-            throw InputError(grid_path + ": --target-error and --max-points need a grid of format "
-                                         "version 2 (axes J_axial, pitch_deg, J_cross)");
-        if (target_error >= 0.0) {
-            if (!(target_error == 0.0 || (target_error >= 1e-5 && target_error <= 0.5)))
-                throw InputError("--target-error must be 0 (axes as given) or lie in [1e-5, 0.5]");
-            grid.target_error = target_error;
-        }
-        if (max_points > 0) {
-            if (max_points < 8 || static_cast<std::size_t>(max_points) > rt::max_table_points)
-                throw InputError("--max-points must lie in [8, 10^7]");
-            grid.max_points = static_cast<std::size_t>(max_points);
-        }
-    }
-    if (unsteady_target_error >= 0.0 || unsteady_max_points > 0) {
-        if (grid.format_version != 2)
-            throw InputError(grid_path + ": --unsteady-target-error and --unsteady-max-points need "
-                                         "a grid of format version 2 (axes J_axial, pitch_deg, "
-                                         "J_cross)");
-        if (unsteady_target_error >= 0.0) {
-            if (!(unsteady_target_error == 0.0 ||
-                  (unsteady_target_error >= 1e-5 && unsteady_target_error <= 0.5)))
-                throw InputError(
-                    "--unsteady-target-error must be 0 (axes as given) or lie in [1e-5, 0.5]");
-            grid.unsteady_target_error = unsteady_target_error;
-        }
-        if (unsteady_max_points > 0) {
-            if (unsteady_max_points < 16 ||
-                static_cast<std::size_t>(unsteady_max_points) > rt::max_table_points)
-                throw InputError("--unsteady-max-points must lie in [16, 10^7]");
-            grid.unsteady_max_points = static_cast<std::size_t>(unsteady_max_points);
-        }
-        if (grid.unsteady_target_error > 0.0 &&
-            grid.j_axial.size() * grid.pitch_rad.size() * grid.j_cross.size() * grid.freq.size() >
-                grid.unsteady_max_points)
-            throw InputError("--unsteady-max-points is below the points of the grid's axes");
-    }
+    override_placement(grid, grid_path, "", target_error, max_points, 8, grid.target_error,
+                       grid.max_points);
+    override_placement(grid, grid_path, "unsteady-", unsteady_target_error, unsteady_max_points, 16,
+                       grid.unsteady_target_error, grid.unsteady_max_points);
+    if (grid.unsteady && grid.unsteady_target_error > 0.0 &&
+        grid.j_axial.size() * grid.pitch_rad.size() * grid.j_cross.size() * grid.freq.size() >
+            grid.unsteady_max_points)
+        throw InputError("--unsteady-max-points is below the points of the grid's axes");
     if (settings.achieved_error_points < 0 || settings.achieved_error_points > 1000000)
         throw InputError("--error-points must lie in [0, 1000000]");
     if (settings.unsteady_error_points < 0 || settings.unsteady_error_points > 100000)

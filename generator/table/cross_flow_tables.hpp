@@ -57,8 +57,9 @@ std::array<double, 6> component_ranges(const std::vector<double>& values,
 // disk: CFy and CMy of the steady loads and of d/dalpha are zero, and so are CFx, CFz, CMx and
 // CMz of d/dbeta (even functions of beta). The integrals give them as round-off (1e-18 of the
 // others); the tables store them as exact zeros, which the runtime then neither reads nor
-// blends (rt::LookupTable::prepare). With phase lag the plane is no mirror, and nothing is
-// changed.
+// blends (rt::LookupTable::prepare). With phase lag the steady loads lose the mirror, and
+// nothing is changed (the derivatives would keep it, the unsteady model having no phase lag,
+// but are left as computed: a file's zeros then mean one thing).
 void zero_by_mirror_symmetry(CrossFlowTables& t);
 
 // The scale of each component of the unsteady derivatives: its largest complex modulus in

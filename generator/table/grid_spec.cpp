@@ -140,7 +140,7 @@ void read_cross_flow_axes(const XmlDocument& doc, GridSpec& spec) {
     if (spec.target_error > 0.0 &&
         spec.j_axial.size() * spec.pitch_rad.size() * spec.j_cross.size() > spec.max_points)
         doc.fail(doc.root(), "maxPoints is below the points of the axes given");
-    if (spec.unsteady_target_error > 0.0 &&
+    if (spec.unsteady && spec.unsteady_target_error > 0.0 &&
         spec.j_axial.size() * spec.pitch_rad.size() * spec.j_cross.size() * spec.freq.size() >
             spec.unsteady_max_points)
         doc.fail(doc.root(), "unsteadyMaxPoints is below the points of the axes given");

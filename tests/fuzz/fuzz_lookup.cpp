@@ -1,7 +1,8 @@
 // libFuzzer: the lookups on fixed tables (one uniform and one non-uniform layout, clamped and
 // extrapolated, of format 1 and of format 2), with the query points taken from the input: any
 // doubles, NaN and infinities included, with hints carried between queries and an out-of-range
-// hint; on format 2 also the velocity entry and both derivatives at any (alpha, beta).
+// hint; on format 2 also the velocity entry and both derivatives at any (alpha, beta), with and
+// without the components that the runtime drops.
 #include "propload/runtime.h"
 #include "rt_binary.hpp"
 
@@ -28,8 +29,15 @@ propload_rt_table* open_table(bool uniform, unsigned options, bool cross_flow) {
             t.axes[a] = GridAxis(axis);
         t.components = k == 0 ? 6 : 12;
         t.status.assign(t.point_count(), propload::rt::converged);
-        for (std::size_t i = 0; i < t.point_count() * t.components; ++i)
-            t.values.push_back(static_cast<double>(i % 17) - 8.0);
+        // The non-uniform format 2 tables hold the mirror-symmetric components as exact zeros,
+        // as the generator writes them, so that the runtime drops them (4 of 6, 8 and 4 of 12
+        // blended).
+        for (std::size_t i = 0; i < t.point_count() * t.components; ++i) {
+            const std::size_t component = k == 0 ? i % 6 : i % 12 / 2;
+            const bool odd = component == 1 || component == 4; // CFy, CMy
+            const bool zero = cross_flow && !uniform && odd == (k != 2);
+            t.values.push_back(zero ? 0.0 : static_cast<double>(i % 17) - 8.0);
+        }
         set.tables[k] = std::move(t);
     }
     const auto bytes = propload::rt::to_rt_binary(set);

@@ -49,8 +49,15 @@ resume_v2)
   "$propload" generate --case "$thesis" --grid "$v2" -o full.h5 --threads 2 --quiet --error-points 200
   rm -f killed.h5.progress
   cp full.h5 killed.h5
-  "$propload" generate --case "$thesis" --grid "$v2" -o killed.h5 --threads 2 --quiet --error-points 200 &
+  # Killed in the unsteady placement, after the steady table's evaluations: the log holds both
+  # kinds of record.
+  "$propload" generate --case "$thesis" --grid "$v2" -o killed.h5 --threads 2 --error-points 200 2>phases.txt &
   pid=$!
+  for _ in $(seq 600); do
+    grep -q "placing the unsteady breakpoints" phases.txt && break
+    sleep 0.05
+  done
+  grep -q "placing the unsteady breakpoints" phases.txt || fail "the unsteady placement never started"
   sleep 0.5
   kill -9 "$pid" 2>/dev/null || fail "the run ended before it could be killed: make the grid longer"
   wait "$pid" 2>/dev/null || true

@@ -304,8 +304,8 @@ BOOST_AUTO_TEST_CASE(placed_unsteady_breakpoints_meet_their_target_at_fresh_poin
 BOOST_AUTO_TEST_CASE(mirror_symmetric_components_are_exact_zeros_without_phase_lag) {
     // The reference frame is a mirror plane: the generator stores CFy and CMy (steady, d/dalpha)
     // and the other four of d/dbeta as exact zeros, which the runtime drops. With phase lag the
-    // plane is no mirror (CFy != 0 in the reference frame, the thesis's fig. 4.6) and every
-    // component is kept.
+    // steady loads lose the mirror (CFy != 0 in the reference frame) and every component is
+    // kept.
     rt::TableSet set;
     BOOST_REQUIRE_EQUAL(rt::load_table_file(small_table(), set), "");
     BOOST_TEST(set.get(rt::TableKind::steady)->stored_components == 4u);
