@@ -126,9 +126,10 @@ PlacementModel unsteady_placement_model(const Propeller& propeller, const Steady
                       &workers](const std::vector<NodeKey>& nodes) {
         evaluate_unsteady_nodes(propeller, options, freq, nodes, store, workers);
     };
-    model.evaluate(grid_nodes(start));
+    const auto grid = grid_nodes(start);
+    model.evaluate(grid);
     std::vector<std::complex<double>> d_alpha, d_beta;
-    for (const auto& n : grid_nodes(start)) {
+    for (const auto& n : grid) {
         const UnsteadyNode& node = store.unsteady().at(n);
         d_alpha.insert(d_alpha.end(), node.d_alpha.begin(), node.d_alpha.end());
         d_beta.insert(d_beta.end(), node.d_beta.begin(), node.d_beta.end());

@@ -39,7 +39,7 @@ void fill_steady(const Propeller& propeller, const SteadyOptions& options, Cross
         t.steady.insert(t.steady.end(), s.coefficients.begin(), s.coefficients.end());
         t.steady_status.push_back(s.converged ? rt::converged : rt::flagged);
     }
-    if (!options.phase_lag) zero_by_mirror_symmetry(t);
+    if (!options.phase_lag) zero_steady_by_mirror_symmetry(t.steady);
     t.component_range = component_ranges(t.steady);
 }
 
@@ -56,7 +56,7 @@ void fill_unsteady(const Propeller& propeller, const SteadyOptions& options, Cro
         t.d_beta.insert(t.d_beta.end(), node.d_beta.begin(), node.d_beta.end());
         t.unsteady_status.insert(t.unsteady_status.end(), node.status.begin(), node.status.end());
     }
-    if (!options.phase_lag) zero_by_mirror_symmetry(t);
+    if (!options.phase_lag) zero_derivatives_by_mirror_symmetry(t.d_alpha, t.d_beta);
 }
 
 // The steady table against the model at `points` random points of its box (seeded, so the same
@@ -85,19 +85,12 @@ AchievedError measure_achieved_error(const Propeller& propeller, const SteadyOpt
         const ReferenceSample& direct = store.steady().at(where[k]);
         double interpolated[6];
         table.evaluate(where[k].data(), interpolated, false, nullptr);
-        const int regime = direct.stalled ? 1 : 0;
-        ++e.samples[regime];
-        for (std::size_t c = 0; c < 6; ++c) {
-            const double d =
-                std::abs(interpolated[c] - direct.coefficients[c]) / t.component_range[c];
-            e.max[regime][c] = std::max(e.max[regime][c], d);
-            e.rms[regime][c] += d * d;
-        }
+        std::array<double, 6> errors;
+        for (std::size_t c = 0; c < 6; ++c)
+            errors[c] = std::abs(interpolated[c] - direct.coefficients[c]) / t.component_range[c];
+        e.add(direct.stalled ? 1 : 0, errors);
     }
-    for (int regime = 0; regime < 2; ++regime) {
-        for (auto& r : e.rms[regime])
-            r = e.samples[regime] ? std::sqrt(r / e.samples[regime]) : 0.0;
-    }
+    e.finish();
     return e;
 }
 
@@ -154,26 +147,20 @@ std::array<AchievedError, 2> measure_unsteady_error(const Propeller& propeller,
     std::array<AchievedError, 2> e; // summed in the order of the points: the same on every run
     for (std::size_t k = 0; k < where.size(); ++k) {
         const auto& in = direct[k];
-        const int regime = in[24] != 0.0 ? 1 : 0;
         for (int d = 0; d < 2; ++d) {
             double interpolated[12];
             tables[d].evaluate(where[k].data(), interpolated, false, nullptr);
-            ++e[d].samples[regime];
-            for (std::size_t c = 0; c < 6; ++c) {
-                const double error = std::abs(std::complex<double>(
-                                         interpolated[2 * c] - in[12 * d + 2 * c],
-                                         interpolated[2 * c + 1] - in[12 * d + 2 * c + 1])) /
-                                     t.unsteady_scale[c];
-                e[d].max[regime][c] = std::max(e[d].max[regime][c], error);
-                e[d].rms[regime][c] += error * error;
-            }
+            std::array<double, 6> errors;
+            for (std::size_t c = 0; c < 6; ++c)
+                errors[c] = std::abs(std::complex<double>(interpolated[2 * c] - in[12 * d + 2 * c],
+                                                          interpolated[2 * c + 1] -
+                                                              in[12 * d + 2 * c + 1])) /
+                            t.unsteady_scale[c];
+            e[d].add(in[24] != 0.0 ? 1 : 0, errors);
         }
     }
     for (auto& per_derivative : e)
-        for (int regime = 0; regime < 2; ++regime)
-            for (auto& r : per_derivative.rms[regime])
-                r = per_derivative.samples[regime] ? std::sqrt(r / per_derivative.samples[regime])
-                                                   : 0.0;
+        per_derivative.finish();
     return e;
 }
 

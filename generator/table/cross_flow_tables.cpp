@@ -46,16 +46,38 @@ std::array<double, 6> component_ranges(const std::vector<double>& values,
     return range;
 }
 
-void zero_by_mirror_symmetry(CrossFlowTables& t) {
-    constexpr bool odd_in_beta[6] = {false, true, false, false, true, false}; // CFy, CMy
-    for (std::size_t i = 0; i < t.steady.size(); ++i) {
-        if (odd_in_beta[i % 6]) t.steady[i] = 0.0;
+void AchievedError::add(int regime, const std::array<double, 6>& errors) {
+    ++samples[regime];
+    for (std::size_t c = 0; c < 6; ++c) {
+        max[regime][c] = std::max(max[regime][c], errors[c]);
+        rms[regime][c] += errors[c] * errors[c];
     }
-    for (std::size_t i = 0; i < t.d_alpha.size(); ++i) {
+}
+
+void AchievedError::finish() {
+    for (int regime = 0; regime < 2; ++regime) {
+        for (auto& r : rms[regime])
+            r = samples[regime] ? std::sqrt(r / samples[regime]) : 0.0;
+    }
+}
+
+namespace {
+constexpr bool odd_in_beta[6] = {false, true, false, false, true, false}; // CFy, CMy
+}
+
+void zero_steady_by_mirror_symmetry(std::vector<double>& steady) {
+    for (std::size_t i = 0; i < steady.size(); ++i) {
+        if (odd_in_beta[i % 6]) steady[i] = 0.0;
+    }
+}
+
+void zero_derivatives_by_mirror_symmetry(std::vector<std::complex<double>>& d_alpha,
+                                         std::vector<std::complex<double>>& d_beta) {
+    for (std::size_t i = 0; i < d_alpha.size(); ++i) {
         if (odd_in_beta[i % 6])
-            t.d_alpha[i] = 0.0;
+            d_alpha[i] = 0.0;
         else
-            t.d_beta[i] = 0.0;
+            d_beta[i] = 0.0;
     }
 }
 

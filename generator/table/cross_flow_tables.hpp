@@ -16,6 +16,10 @@ namespace propload {
 struct AchievedError {
     int samples[2] = {0, 0}; // attached, stalled
     std::array<double, 6> rms[2] = {}, max[2] = {};
+    // One point's relative error per component (regime 0 attached, 1 stalled): into the largest,
+    // and into the sum of squares that finish() turns into the rms.
+    void add(int regime, const std::array<double, 6>& errors);
+    void finish();
 };
 
 struct CrossFlowTables {
@@ -60,7 +64,9 @@ std::array<double, 6> component_ranges(const std::vector<double>& values,
 // blends (rt::LookupTable::prepare). With phase lag the steady loads lose the mirror, and
 // nothing is changed (the derivatives would keep it, the unsteady model having no phase lag,
 // but are left as computed: a file's zeros then mean one thing).
-void zero_by_mirror_symmetry(CrossFlowTables& t);
+void zero_steady_by_mirror_symmetry(std::vector<double>& steady); // [point][6]
+void zero_derivatives_by_mirror_symmetry(std::vector<std::complex<double>>& d_alpha,
+                                         std::vector<std::complex<double>>& d_beta);
 
 // The scale of each component of the unsteady derivatives: its largest complex modulus in
 // d_alpha and d_beta ([point][6]) together, the in-plane pairs pooled (they turn into each other
