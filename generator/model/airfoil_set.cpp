@@ -19,13 +19,17 @@ AirfoilSet::AirfoilSet(std::vector<Section> sections) : sections_(std::move(sect
 AirfoilSet::AtRadius AirfoilSet::at_radius(double ndr) const {
     AtRadius blend;
     blend.set_ = this;
+    if (sections_.size() == 1) {
+        blend.only_ = &sections_[0].polar;
+        return blend;
+    }
     blend.weights_.reserve(cardinal_.size());
     for (const auto& basis : cardinal_)
         blend.weights_.push_back(basis(ndr));
     return blend;
 }
 
-SectionCoefficients AirfoilSet::AtRadius::at(double alpha_b_rad) const {
+SectionCoefficients AirfoilSet::AtRadius::blended(double alpha_b_rad) const {
     SectionCoefficients sum{0.0, 0.0, 0.0, 0.0};
     for (std::size_t i = 0; i < weights_.size(); ++i) {
         if (weights_[i] == 0.0) continue;

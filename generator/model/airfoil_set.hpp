@@ -20,11 +20,15 @@ class AirfoilSet {
 
     class AtRadius {
       public:
-        SectionCoefficients at(double alpha_b_rad) const;
+        SectionCoefficients at(double alpha_b_rad) const {
+            return only_ ? only_->at(alpha_b_rad) : blended(alpha_b_rad);
+        }
 
       private:
         friend class AirfoilSet;
+        SectionCoefficients blended(double alpha_b_rad) const;
         const AirfoilSet* set_ = nullptr;
+        const Polar* only_ = nullptr; // the polar of a set of one section (its weight is 1)
         std::vector<double> weights_;
     };
     AtRadius at_radius(double ndr) const;

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace propload {
 
 namespace {
+
+constexpr double max_buckets = 1048576.0; // 16 MB of index map at most
 
 // Second derivatives of the natural cubic spline: a tridiagonal system with zero end values
 // (Thomas algorithm). Zero throughout for fewer than 3 points (linear or constant).
@@ -49,31 +52,37 @@ CubicSpline::CubicSpline(std::span<const double> x, std::span<const double> y)
                                      (y_[i + 1] - y_[i]) / h - h * (2.0 * m[i] + m[i + 1]) / 6.0,
                                      0.5 * m[i], (m[i + 1] - m[i]) / (6.0 * h)});
     }
-    // Bins of the index map: as wide as the narrowest cell, at most 64 per cell on average.
+    // Buckets narrower than the narrowest cell by one bucket in their count: the round-off of
+    // bucket_of (about 1e-16 of the count) cannot put two knots in one bucket; if it did, cell()
+    // bisects. bucket_of is the same arithmetic here and at a lookup, and monotonic in x, so every
+    // knot of an earlier bucket lies below x and every knot of a later one above it.
     double narrowest = x_.back() - x_.front();
     for (std::size_t i = 0; i + 1 < n; ++i)
         narrowest = std::min(narrowest, x_[i + 1] - x_[i]);
-    const double span = x_.back() - x_.front();
-    const double bins = std::min(std::ceil(span / narrowest), 64.0 * static_cast<double>(n));
-    bins_per_unit_ = bins / span;
-    first_cell_of_bin_.resize(static_cast<std::size_t>(bins) + 1);
-    std::size_t i = 0;
-    for (std::size_t b = 0; b < first_cell_of_bin_.size(); ++b) {
-        const double start = x_.front() + static_cast<double>(b) / bins_per_unit_;
-        while (i + 2 < n && x_[i + 1] <= start)
-            ++i;
-        first_cell_of_bin_[b] = i;
-    }
+    const double count = std::ceil((x_.back() - x_.front()) / narrowest) + 1.0;
+    if (count > max_buckets || !build_index_map(static_cast<std::size_t>(count))) buckets_.clear();
 }
 
-std::size_t CubicSpline::cell(double x) const {
-    const auto bin = static_cast<std::size_t>((x - x_.front()) * bins_per_unit_);
-    std::size_t i = first_cell_of_bin_[std::min(bin, first_cell_of_bin_.size() - 1)];
-    while (i + 2 < x_.size() && x_[i + 1] <= x)
-        ++i;
-    while (i > 0 && x < x_[i]) // a bin start rounded past x
-        --i;
-    return i;
+bool CubicSpline::build_index_map(std::size_t count) {
+    buckets_per_unit_ = static_cast<double>(count) / (x_.back() - x_.front());
+    last_bucket_ = static_cast<double>(count - 1);
+    buckets_.assign(count, {std::numeric_limits<double>::infinity(), 0});
+    for (std::size_t j = 1; j + 1 < x_.size(); ++j) {
+        Bucket& bucket = buckets_[bucket_of(x_[j])];
+        if (bucket.knot != std::numeric_limits<double>::infinity()) return false;
+        bucket.knot = x_[j];
+    }
+    std::size_t before = 0;
+    for (Bucket& bucket : buckets_) {
+        bucket.cells_before = before;
+        if (bucket.knot != std::numeric_limits<double>::infinity()) ++before;
+    }
+    return true;
+}
+
+std::size_t CubicSpline::bisect(double x) const {
+    const auto above = std::upper_bound(x_.begin() + 1, x_.end() - 1, x);
+    return static_cast<std::size_t>(above - x_.begin()) - 1;
 }
 
 CubicSpline::Sample CubicSpline::value_and_slope(double x) const {
@@ -83,12 +92,6 @@ CubicSpline::Sample CubicSpline::value_and_slope(double x) const {
     if (x_.size() == 1 || x <= x_.front()) return {y_.front(), 0.0};
     if (x >= x_.back()) return {y_.back(), 0.0};
     return value_and_slope_in_cell(cell(x), x);
-}
-
-CubicSpline::Sample CubicSpline::value_and_slope_in_cell(std::size_t i, double x) const {
-    const auto& [c0, c1, c2, c3] = cell_polynomials_[i];
-    const double d = x - x_[i];
-    return {c0 + d * (c1 + d * (c2 + d * c3)), c1 + d * (2.0 * c2 + 3.0 * d * c3)};
 }
 
 } // namespace propload

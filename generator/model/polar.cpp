@@ -9,6 +9,9 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 double wrap_to_circle(double alpha) {
+    // Most angles are already inside (the bound keeps clear of alpha + pi rounding to 2 pi):
+    // then the floor is 0, without its call.
+    if (alpha >= -pi && alpha < pi - 1e-9) return alpha;
     return alpha - 2.0 * pi * std::floor((alpha + pi) / (2.0 * pi));
 }
 } // namespace

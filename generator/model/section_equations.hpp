@@ -49,10 +49,6 @@ struct SectionEquations {
     double u, w, lambda_p_sq, phi, alpha_b;
     SectionCoefficients airfoil;
     double ct, cq;
-    // Slopes of the normal- and axial-force coefficients in alpha_b (eqs. 2.65, 2.66, 2.74):
-    // cZ' = (cL' + cD) cos alpha_b + (cD' - cL) sin alpha_b,
-    // cX' = (cD' - cL) cos alpha_b - (cL' + cD) sin alpha_b.
-    double normal_slope, axial_slope;
     TipLoss tip_loss;
     double momentum_sign; // sign(u), +1 at u = 0
     double f1, f2;
@@ -61,6 +57,17 @@ struct SectionEquations {
 SectionEquations evaluate_section_equations(const SectionGeometry& geometry,
                                             const AirfoilSet::AtRadius& airfoil,
                                             SectionInflow inflow, double lambda_a, double lambda_r);
+
+// The same at the state of inflow angle phi and speed lambda_p (lambda_a = lambda_p sin phi -
+// lambda_x, lambda_r = lambda_t - lambda_p cos phi), whose airfoil coefficients (at alpha_b =
+// theta - phi) and tip loss are known: what the section solver has at its root.
+struct InflowAngleState {
+    double phi, sin_phi, cos_phi, lambda_p;
+    SectionCoefficients airfoil;
+    TipLoss tip_loss;
+};
+SectionEquations section_equations_at(const SectionGeometry& geometry, SectionInflow inflow,
+                                      const InflowAngleState& state);
 
 // The partial derivatives of (f1, f2) with respect to q = (lambda_a, lambda_r, lambda_x,
 // lambda_t). The normal-force slope cZ' is multiplied by normal_force_factor wherever it enters

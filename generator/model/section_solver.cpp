@@ -21,13 +21,13 @@ class PhiResidual {
         : geometry_(g), airfoil_(a), inflow_(in) {}
 
     struct Value {
-        double residual;  // R(phi) = lambda_x B - lambda_t A
-        double slope;     // dR/dphi
-        double alignment; // lambda_x A + lambda_t B, > 0 for a valid solution
-        double lambda_p;  // |sin phi| F (lambda_x A + lambda_t B) / (A^2 + B^2)
+        double residual;        // R(phi) = lambda_x B - lambda_t A
+        double slope;           // dR/dphi
+        double alignment;       // lambda_x A + lambda_t B, > 0 for a valid solution
+        InflowAngleState state; // lambda_p = |sin phi| F (lambda_x A + lambda_t B) / (A^2 + B^2)
     };
     Value operator()(double phi) const { return (*this)(phi, std::sin(phi), std::cos(phi)); }
-    // At phi with its sine and cosine given (the scan steps them by rotation).
+    // At phi with its sine and cosine given (the scan and the root refinement step them).
     Value operator()(double phi, double s, double c) const {
         const double abs_s = std::abs(s), sign_s = s < 0.0 ? -1.0 : 1.0;
         const auto coeff = airfoil_.at(geometry_.theta_rad - phi);
@@ -48,20 +48,20 @@ class PhiResidual {
             sign_s * (c * c - s * s) * F + abs_s * c * tip.slope + quarter_sigma * dcq;
         const double alignment = inflow_.axial * A + inflow_.tangential * B;
         const double norm = A * A + B * B;
+        const double lambda_p = norm > 0.0 ? abs_s * F * alignment / norm : 0.0;
         return {inflow_.axial * B - inflow_.tangential * A,
-                inflow_.axial * dB - inflow_.tangential * dA, alignment,
-                norm > 0.0 ? abs_s * F * alignment / norm : 0.0};
+                inflow_.axial * dB - inflow_.tangential * dA,
+                alignment,
+                {phi, s, c, lambda_p, coeff, tip}};
     }
 
     bool valid(const Value& v) const {
-        return v.alignment > 0.0 && v.lambda_p * v.lambda_p > trivial_tolerance;
+        return v.alignment > 0.0 && v.state.lambda_p * v.state.lambda_p > trivial_tolerance;
     }
 
-    // (lambda_a, lambda_r) of the state with inflow angle phi and speed lambda_p.
-    SectionEquations state(double phi, double lambda_p) const {
-        return evaluate_section_equations(geometry_, airfoil_, inflow_,
-                                          lambda_p * std::sin(phi) - inflow_.axial,
-                                          inflow_.tangential - lambda_p * std::cos(phi));
+    // The section's state at a root of R.
+    SectionEquations state(const Value& at_root) const {
+        return section_equations_at(geometry_, inflow_, at_root.state);
     }
 
   private:
@@ -75,39 +75,58 @@ struct Bracket {
     double residual_lo, residual_hi;
 };
 
+// sin and cos of a + d from those of a, for |d| within a scan step or two: the Taylor series of
+// sin d and cos d to d^7 and d^8 (the next terms are below 1e-24 of them at |d| = 2 deg).
+struct SinCos {
+    double sin, cos;
+};
+SinCos rotated(SinCos a, double d) {
+    const double d2 = d * d;
+    const double sin_d = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+    const double cos_d = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0)));
+    return {a.sin * cos_d + a.cos * sin_d, a.cos * cos_d - a.sin * sin_d};
+}
+
 struct Root {
-    double phi;
-    bool newton; // every step was a Newton step inside the bracket
+    PhiResidual::Value at_root; // R and the state at the root
+    bool newton;                // every step was a Newton step inside the bracket
 };
 
 // Newton's method on R(phi) inside a bracket, safeguarded: a step that would leave the bracket is
 // replaced by bisection (as in Numerical Recipes' rtsafe), so the root is found whatever the
-// shape of R; the bracket shrinks around it at every step.
+// shape of R; the bracket shrinks around it at every step. Every iterate lies in the bracket, a
+// scan step wide: its sine and cosine follow from those of the bracket's lower end (rotated).
 Root refine_root(const PhiResidual& residual, Bracket b) {
-    if (b.residual_lo == 0.0) return {b.lo, true};
-    if (b.residual_hi == 0.0) return {b.hi, true};
+    const double anchor = b.lo;
+    const SinCos at_anchor{std::sin(anchor), std::cos(anchor)};
+    const auto residual_at = [&](double phi) {
+        const SinCos sc = rotated(at_anchor, phi - anchor);
+        return residual(phi, sc.sin, sc.cos);
+    };
+    if (b.residual_lo == 0.0) return {residual_at(b.lo), true};
+    if (b.residual_hi == 0.0) return {residual_at(b.hi), true};
     const bool positive_at_hi = b.residual_hi > 0.0;
     double phi = b.hi - b.residual_hi * (b.hi - b.lo) / (b.residual_hi - b.residual_lo);
     bool newton_only = true;
     for (int i = 0; i < 100; ++i) {
-        const auto v = residual(phi);
-        if (v.residual == 0.0) return {phi, newton_only};
+        const auto v = residual_at(phi);
+        if (v.residual == 0.0) return {v, newton_only};
         ((v.residual > 0.0) == positive_at_hi ? b.hi : b.lo) = phi;
         const double newton = v.slope != 0.0 ? phi - v.residual / v.slope : b.lo - 1.0;
         // Newton converges quadratically: after a step of 1e-9 the root is within ~1e-18 of the
         // new iterate. Iterating further chases round-off: an iterate an ulp past the root
         // becomes a bracket end, the next step lands on it, and dozens of bisections followed.
         if (std::abs(newton - phi) <= newton_converged_step)
-            return {std::clamp(newton, b.lo, b.hi), newton_only};
+            return {residual_at(std::clamp(newton, b.lo, b.hi)), newton_only};
         if (newton > b.lo && newton < b.hi) {
             phi = newton;
             continue;
         }
         newton_only = false;
         phi = 0.5 * (b.lo + b.hi);
-        if (b.hi - b.lo <= 1e-15) return {phi, newton_only};
+        if (b.hi - b.lo <= 1e-15) return {residual_at(phi), newton_only};
     }
-    return {0.5 * (b.lo + b.hi), false};
+    return {residual_at(0.5 * (b.lo + b.hi)), false};
 }
 
 bool sign_change(double a, double b) {
@@ -132,20 +151,16 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     const double phi0 = std::atan2(inflow.axial, inflow.tangential);
     // Inflows are bounded (J <= 20): no overflow for std::hypot to guard against, at its cost.
     const double speed = std::sqrt(speed_sq);
-    double previous[2] = {residual(phi0).residual, 0.0};
-    previous[1] = previous[0];
     // sin and cos at the scan points, stepped by rotation through +-scan_step (the residual's
     // sign is all the scan needs; the roots are refined with sin and cos evaluated afresh)
     const double step_sin = std::sin(scan_step), step_cos = std::cos(scan_step);
     double sin_at[2] = {inflow.axial / speed, inflow.axial / speed};
     double cos_at[2] = {inflow.tangential / speed, inflow.tangential / speed};
+    double previous[2] = {residual(phi0, sin_at[0], cos_at[0]).residual, 0.0};
+    previous[1] = previous[0];
     constexpr int steps = 180;
     for (int k = 1; k <= steps; ++k) {
-        struct Candidate {
-            Root root;
-            double lambda_p;
-        };
-        std::optional<Candidate> found;
+        std::optional<Root> found;
         for (int side = 0; side < 2; ++side) {
             const double direction = side == 0 ? 1.0 : -1.0;
             const double a = phi0 + direction * (k - 1) * scan_step;
@@ -159,14 +174,14 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             if (!sign_change(ra, rb)) continue;
             const Root root =
                 refine_root(residual, a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra});
-            const auto at_root = residual(root.phi);
-            if (!residual.valid(at_root)) continue;
-            if (!found || std::abs(root.phi - phi0) < std::abs(found->root.phi - phi0))
-                found = Candidate{root, at_root.lambda_p};
+            if (!residual.valid(root.at_root)) continue;
+            const double phi = root.at_root.state.phi;
+            if (!found || std::abs(phi - phi0) < std::abs(found->at_root.state.phi - phi0))
+                found = root;
         }
         if (found) {
-            return {residual.state(found->root.phi, found->lambda_p),
-                    found->root.newton ? SectionStatus::newton : SectionStatus::fallback};
+            return {residual.state(found->at_root),
+                    found->newton ? SectionStatus::newton : SectionStatus::fallback};
         }
     }
     return {evaluate_section_equations(geometry, airfoil, inflow, 0.0, 0.0), SectionStatus::failed};
@@ -184,9 +199,9 @@ int count_section_solutions(const SectionGeometry& geometry, const AirfoilSet::A
         const double b = -pi + k * scan_step;
         const double rb = residual(b).residual;
         if (sign_change(ra, rb) && rb != 0.0) {
-            const double root =
-                refine_root(residual, a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra}).phi;
-            if (residual.valid(residual(root))) ++count;
+            const auto root =
+                refine_root(residual, a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra});
+            if (residual.valid(root.at_root)) ++count;
         }
         a = b;
         ra = rb;
