@@ -1,10 +1,12 @@
 // The natural cubic spline: exact for linear data, interpolates its nodes, C1 and C2 across
-// nodes, its slope agrees with a finite difference, and it holds its end values outside.
+// nodes, its slope agrees with a finite difference, it holds its end values outside, and its
+// cell search finds the cell that holds x.
 #include "model/cubic_spline.hpp"
 
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 using propload::CubicSpline;
@@ -59,4 +61,38 @@ BOOST_AUTO_TEST_CASE(nan_gives_nan_without_reading_past_the_knots) {
     const auto sample = s.value_and_slope(std::nan(""));
     BOOST_TEST(std::isnan(sample.value));
     BOOST_TEST(std::isnan(sample.slope));
+}
+
+// The cell of x is the i with x_i <= x < x_{i+1}, found by a linear scan here, at random points,
+// at every knot and at its neighbouring doubles: for knots whose index map holds them (uneven
+// spacing, as an extended polar has), and for knots too unevenly spaced for one (a cell 1e-9 of
+// the span: the spline bisects).
+BOOST_AUTO_TEST_CASE(cell_is_the_one_holding_x) {
+    const std::vector<std::vector<double>> knot_sets = {
+        {-3.14159, -2.0, -0.5, -0.2, -0.15, -0.1, 0.0, 0.01, 0.02, 0.3, 1.0, 3.14159},
+        {0.0, 1e-9, 0.5, 0.75, 1.0}};
+    std::mt19937 random(7);
+    for (const auto& x : knot_sets) {
+        const std::vector<double> y(x.size(), 1.0);
+        const propload::CubicSpline spline(x, y);
+        const auto expected = [&](double v) {
+            std::size_t i = 0;
+            while (i + 2 < x.size() && x[i + 1] <= v)
+                ++i;
+            return i;
+        };
+        std::vector<double> queries;
+        std::uniform_real_distribution<double> inside(x.front(), x.back());
+        for (int k = 0; k < 2000; ++k)
+            queries.push_back(inside(random));
+        for (const double knot : x) {
+            queries.push_back(knot);
+            queries.push_back(std::nextafter(knot, -1e9));
+            queries.push_back(std::nextafter(knot, 1e9));
+        }
+        for (const double v : queries) {
+            if (!(v > x.front() && v < x.back())) continue;
+            BOOST_TEST(spline.cell(v) == expected(v), "x = " << v);
+        }
+    }
 }
