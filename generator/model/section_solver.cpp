@@ -18,7 +18,11 @@ constexpr double newton_converged_step = 1e-9;
 class PhiResidual {
   public:
     PhiResidual(const SectionGeometry& g, const AirfoilSet::AtRadius& a, SectionInflow in)
-        : geometry_(g), airfoil_(a), inflow_(in) {}
+        : geometry_(g), airfoil_(a), inflow_(in) {
+        const double speed = std::sqrt(in.axial * in.axial + in.tangential * in.tangential);
+        sin_phi0_ = speed > 0.0 ? in.axial / speed : 0.0;
+        cos_phi0_ = speed > 0.0 ? in.tangential / speed : 1.0;
+    }
 
     struct Value {
         double residual;        // R(phi) = lambda_x B - lambda_t A
@@ -29,8 +33,11 @@ class PhiResidual {
     Value operator()(double phi) const { return (*this)(phi, std::sin(phi), std::cos(phi)); }
     // At phi with its sine and cosine given (the scan and the root refinement step them).
     Value operator()(double phi, double s, double c) const {
+        return (*this)(phi, s, c, airfoil_at(phi));
+    }
+    // The same with the airfoil coefficients at phi given.
+    Value operator()(double phi, double s, double c, const SectionCoefficients& coeff) const {
         const double abs_s = std::abs(s), sign_s = s < 0.0 ? -1.0 : 1.0;
-        const auto coeff = airfoil_.at(geometry_.theta_rad - phi);
         const double ct = coeff.lift * c - coeff.drag * s;
         const double cq = coeff.lift * s + coeff.drag * c;
         const auto tip = prandtl_tip_loss(geometry_.tip_loss_exponent_scale, s, c);
@@ -55,6 +62,28 @@ class PhiResidual {
                 {phi, s, c, lambda_p, coeff, tip}};
     }
 
+    SectionCoefficients airfoil_at(double phi) const {
+        return airfoil_.at(geometry_.theta_rad - phi); // eq. 2.2
+    }
+
+    // With d = phi - phi0 (lambda_x = V sin phi0, lambda_t = V cos phi0) the residual reads
+    //   R = V (T1 - F T2),  T1 = sigma/4 (cL cos d - cD sin d),  T2 = |sin phi| sin d,
+    // linear in the tip-loss factor F, which lies in [0, 1]. Where T1 and T1 - T2 have the same
+    // sign, so has R whatever F: the scan, which needs only the sign, then takes it from the polar
+    // alone, without the tip loss (all of its steps but those next to a root). The margin keeps
+    // away from signs that round-off in R could turn. Returns +1 or -1, or 0 where F decides.
+    double sign_without_tip_loss(double s, double c, const SectionCoefficients& coeff) const {
+        const double sin_d = s * cos_phi0_ - c * sin_phi0_, cos_d = c * cos_phi0_ + s * sin_phi0_;
+        const double quarter_sigma = 0.25 * geometry_.solidity;
+        const double t1 = quarter_sigma * (coeff.lift * cos_d - coeff.drag * sin_d);
+        const double t2 = std::abs(s) * sin_d;
+        const double margin =
+            1e-12 * (std::abs(s) + quarter_sigma * (std::abs(coeff.lift) + std::abs(coeff.drag)));
+        if (std::min(t1, t1 - t2) > margin) return 1.0;
+        if (std::max(t1, t1 - t2) < -margin) return -1.0;
+        return 0.0;
+    }
+
     bool valid(const Value& v) const {
         return v.alignment > 0.0 && v.state.lambda_p * v.state.lambda_p > trivial_tolerance;
     }
@@ -68,6 +97,7 @@ class PhiResidual {
     const SectionGeometry& geometry_;
     const AirfoilSet::AtRadius& airfoil_;
     SectionInflow inflow_;
+    double sin_phi0_, cos_phi0_; // of phi0 = atan2(lambda_x, lambda_t)
 };
 
 struct Bracket {
@@ -156,8 +186,15 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     const double step_sin = std::sin(scan_step), step_cos = std::cos(scan_step);
     double sin_at[2] = {inflow.axial / speed, inflow.axial / speed};
     double cos_at[2] = {inflow.tangential / speed, inflow.tangential / speed};
-    double previous[2] = {residual(phi0, sin_at[0], cos_at[0]).residual, 0.0};
-    previous[1] = previous[0];
+    // R at the last scan point of each side, or only its sign (PhiResidual::sign_without_tip_loss)
+    const auto scanned = [&](double phi, double s, double c) {
+        const auto coeff = residual.airfoil_at(phi);
+        const double sign = residual.sign_without_tip_loss(s, c, coeff);
+        return std::pair{sign != 0.0 ? sign : residual(phi, s, c, coeff).residual, sign != 0.0};
+    };
+    const auto [at_phi0, phi0_is_sign] = scanned(phi0, sin_at[0], cos_at[0]);
+    double previous[2] = {at_phi0, at_phi0};
+    bool previous_is_sign[2] = {phi0_is_sign, phi0_is_sign};
     constexpr int steps = 180;
     for (int k = 1; k <= steps; ++k) {
         std::optional<Root> found;
@@ -168,10 +205,15 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             const double s = sin_at[side], c = cos_at[side];
             sin_at[side] = s * step_cos + direction * c * step_sin;
             cos_at[side] = c * step_cos - direction * s * step_sin;
-            const double rb = residual(b, sin_at[side], cos_at[side]).residual;
-            const double ra = previous[side];
+            auto [rb, b_is_sign] = scanned(b, sin_at[side], cos_at[side]);
+            double ra = previous[side];
+            const bool a_is_sign = previous_is_sign[side];
             previous[side] = rb;
+            previous_is_sign[side] = b_is_sign;
             if (!sign_change(ra, rb)) continue;
+            // The bracket's ends with their values, for the first secant step.
+            if (a_is_sign) ra = residual(a, s, c).residual;
+            if (b_is_sign) rb = residual(b, sin_at[side], cos_at[side]).residual;
             const Root root =
                 refine_root(residual, a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra});
             if (!residual.valid(root.at_root)) continue;
