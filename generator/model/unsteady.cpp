@@ -17,79 +17,131 @@ namespace {
 constexpr double pi = std::numbers::pi;
 using Complex = std::complex<double>;
 
+// The inflow derivatives of the azimuths that share one section's solution, projected as the
+// loads are (eq. 2.69, axes of propeller.hpp): per component j, the sums over those azimuths of
+// d lambda_x p_j and d lambda_t p_j, p = (1, s/x, -c/x, -1, x s, -x c) at azimuth gamma (sine s,
+// cosine c). The same for every frequency.
+struct ProjectedInflow {
+    LoadVector<double> axial{}, tangential{};
+
+    void add(SectionInflow d_inflow, double x, double s, double c) {
+        const LoadVector<double> p{1.0, s / x, -c / x, -1.0, x * s, -x * c};
+        for (std::size_t j = 0; j < load_component_count; ++j) {
+            axial[j] += d_inflow.axial * p[j];
+            tangential[j] += d_inflow.tangential * p[j];
+        }
+    }
+};
+
 // One solved section at one frequency: the elemental dCT and dCQ (eqs. 2.67-2.68) per unit
 // d lambda_x and per unit d lambda_t. They are linear in the inflow derivative, so the loads of
 // every azimuth and angle that share the steady solution follow by combination.
 struct FrequencyResponse {
-    double x;
     bool loaded;
     Complex ct_axial, ct_tangential, cq_axial, cq_tangential;
 
-    // The six elemental load derivatives at azimuth gamma (its sine s and cosine c) for the inflow
-    // derivative d_inflow (eq. 2.69, axes of propeller.hpp).
-    LoadVector<Complex> load_derivative(SectionInflow d_inflow, double s, double c) const {
+    // The six elemental load derivatives summed over the azimuths of `inflow`: CFx, CMy and CMz
+    // project dCT, CFy, CFz and CMx project dCQ.
+    LoadVector<Complex> load_derivative(const ProjectedInflow& inflow) const {
         if (!loaded) return {};
-        const Complex dct = ct_axial * d_inflow.axial + ct_tangential * d_inflow.tangential;
-        const Complex dcq = cq_axial * d_inflow.axial + cq_tangential * d_inflow.tangential;
-        return {dct, dcq / x * s, -dcq / x * c, -dcq, dct * x * s, -dct * x * c};
+        LoadVector<Complex> d;
+        for (std::size_t j = 0; j < load_component_count; ++j) {
+            const bool thrust = j == 0 || j >= 4;
+            d[j] = (thrust ? ct_axial : cq_axial) * inflow.axial[j] +
+                   (thrust ? ct_tangential : cq_tangential) * inflow.tangential[j];
+        }
+        return d;
     }
 };
 
-// One solved section linearised (eqs. 2.56-2.60, with cZ' times i k/2 + C(k), eq. 2.74). The
-// residual partials are affine in the normal-force factor f, d(f) = d(0) + f (d(1) - d(0)), so
-// they are computed once, real, and every frequency costs one C(k) and a 2x2 complex solve.
+// c0 + c1 f + c2 f^2 with real coefficients, at a complex f.
+struct Quadratic {
+    double c0 = 0.0, c1 = 0.0, c2 = 0.0;
+
+    // (p0 + p1 f)(q0 + q1 f)
+    static Quadratic product(double p0, double p1, double q0, double q1) {
+        return {p0 * q0, p0 * q1 + p1 * q0, p1 * q1};
+    }
+    Quadratic operator-(const Quadratic& o) const { return {c0 - o.c0, c1 - o.c1, c2 - o.c2}; }
+    // k0 this + ka a + kr r, real k
+    static Quadratic combination(double k0, const Quadratic& d, double ka, const Quadratic& a,
+                                 double kr, const Quadratic& r) {
+        return {k0 * d.c0 + ka * a.c0 + kr * r.c0, k0 * d.c1 + ka * a.c1 + kr * r.c1,
+                k0 * d.c2 + ka * a.c2 + kr * r.c2};
+    }
+    Complex at(const Complex& f, const Complex& f_squared) const {
+        return c0 + c1 * f + c2 * f_squared;
+    }
+};
+
+// One solved section linearised (eqs. 2.56-2.60, with cZ' times f = i k/2 + C(k), eq. 2.74). The
+// residual partials are affine in f, d(f) = d(0) + f (d(1) - d(0)), so the Cramer solution of the
+// 2x2 system and the elemental dCT, dCQ that follow (eqs. 2.67-2.68, linear in d lambda_a and
+// d lambda_r) are ratios of quadratics in f with real coefficients: computed once per section,
+// every frequency then costs one C(k), one complex division and four quadratics.
 class SectionLinearisation {
   public:
     SectionLinearisation(const SectionGeometry& g, const SectionEquations& eq)
-        : x_(g.radius_ratio), eq_(eq), loaded_(eq.lambda_p_sq > 0.0 && eq.tip_loss.factor != 0.0) {
+        : loaded_(eq.lambda_p_sq > 0.0 && eq.tip_loss.factor != 0.0) {
         if (!loaded_) return;
         reduced_frequency_per_freq_ = g.chord_over_tip / (2.0 * std::sqrt(eq.lambda_p_sq));
-        at_zero_ = residual_partials(eq, g, 0.0).d;
+        const auto a = residual_partials(eq, g, 0.0).d; // d(0)
         const auto at_one = residual_partials(eq, g, 1.0).d;
+        std::array<std::array<double, 4>, 2> b{}; // d(1) - d(0)
         for (std::size_t i = 0; i < 2; ++i)
             for (std::size_t q = 0; q < 4; ++q)
-                per_factor_[i][q] = at_one[i][q] - at_zero_[i][q];
+                b[i][q] = at_one[i][q] - a[i][q];
+        // det = d00 d11 - d01 d10 (Cramer)
+        determinant_ = Quadratic::product(a[0][0], b[0][0], a[1][1], b[1][1]) -
+                       Quadratic::product(a[0][1], b[0][1], a[1][0], b[1][0]);
+        const double x = g.radius_ratio, m = eq.momentum_sign, F = eq.tip_loss.factor;
+        const double dF_dphi = eq.tip_loss.slope, u = eq.u, w = eq.w, p2 = eq.lambda_p_sq;
+        const double scale = 4.0 * x * m / pi;
+        // For the inflow derivative (d lambda_x, d lambda_t) = (1, 0), then (0, 1): the right-hand
+        // side -(d0q, d1q), q = 2, 3; d lambda_a = N_a / det, d lambda_r = N_r / det with
+        // N_a = d01 d1q - d11 d0q, N_r = d10 d0q - d00 d1q.
+        for (std::size_t input = 0; input < 2; ++input) {
+            const std::size_t q = 2 + input;
+            const double dx = input == 0 ? 1.0 : 0.0, dt = input == 0 ? 0.0 : 1.0;
+            const Quadratic n_a = Quadratic::product(a[0][1], b[0][1], a[1][q], b[1][q]) -
+                                  Quadratic::product(a[1][1], b[1][1], a[0][q], b[0][q]);
+            const Quadratic n_r = Quadratic::product(a[1][0], b[1][0], a[0][q], b[0][q]) -
+                                  Quadratic::product(a[0][0], b[0][0], a[1][q], b[1][q]);
+            // eqs. 2.67-2.68 with |u|: d(4 x |u| lambda_a F / pi) and d(4 x^2 |u| lambda_r F / pi),
+            // with du = dx + d lambda_a, dw = dt - d lambda_r, dF = F' (w du - u dw) / lambda_p^2:
+            // k0 + ka d lambda_a + kr d lambda_r.
+            const double dphi_inflow = (w * dx - u * dt) / p2;
+            const auto response = [&](double lambda, double k_own_a, double k_own_r) {
+                const double k0 = lambda * F * dx + u * lambda * dF_dphi * dphi_inflow;
+                const double ka = lambda * F + u * lambda * dF_dphi * w / p2 + k_own_a;
+                const double kr = u * lambda * dF_dphi * u / p2 + k_own_r;
+                return Quadratic::combination(k0, determinant_, ka, n_a, kr, n_r);
+            };
+            thrust_[input] = response(eq.lambda_a, u * F, 0.0);
+            torque_[input] = response(eq.lambda_r, 0.0, u * F);
+        }
+        thrust_scale_ = scale;
+        torque_scale_ = scale * x;
     }
 
     FrequencyResponse at(double freq) const {
-        if (!loaded_) return {x_, false, {}, {}, {}, {}};
+        if (!loaded_) return {false, {}, {}, {}, {}};
         // eq. 2.79 with freq = f/n
-        const Complex factor = oscillating_normal_force_factor(freq * reduced_frequency_per_freq_);
-        std::array<std::array<Complex, 4>, 2> d;
-        for (std::size_t i = 0; i < 2; ++i)
-            for (std::size_t q = 0; q < 4; ++q)
-                d[i][q] = at_zero_[i][q] + factor * per_factor_[i][q];
-        const Complex inverse_det = 1.0 / (d[0][0] * d[1][1] - d[0][1] * d[1][0]); // Cramer
-        const auto& eq = eq_;
-        const double m = eq.momentum_sign, F = eq.tip_loss.factor;
-        const double scale = 4.0 * x_ * m / pi;
-        // dCT, dCQ for the inflow derivative (d lambda_x, d lambda_t)
-        const auto respond = [&](double dx, double dt) {
-            const Complex rhs1 = -(d[0][2] * dx + d[0][3] * dt);
-            const Complex rhs2 = -(d[1][2] * dx + d[1][3] * dt);
-            const Complex d_lambda_a = (d[1][1] * rhs1 - d[0][1] * rhs2) * inverse_det;
-            const Complex d_lambda_r = (d[0][0] * rhs2 - d[1][0] * rhs1) * inverse_det;
-            // eqs. 2.67-2.68 with |u|: d(4 x |u| lambda_a F / pi) and d(4 x^2 |u| lambda_r F / pi)
-            const Complex du = dx + d_lambda_a;
-            const Complex dw = dt - d_lambda_r;
-            const Complex dphi = (eq.w * du - eq.u * dw) / eq.lambda_p_sq;
-            const Complex dF = eq.tip_loss.slope * dphi;
-            return std::pair{
-                scale * (du * F * eq.lambda_a + eq.u * dF * eq.lambda_a + eq.u * F * d_lambda_a),
-                scale * x_ *
-                    (du * F * eq.lambda_r + eq.u * dF * eq.lambda_r + eq.u * F * d_lambda_r)};
-        };
-        const auto [ct_axial, cq_axial] = respond(1.0, 0.0);
-        const auto [ct_tangential, cq_tangential] = respond(0.0, 1.0);
-        return {x_, true, ct_axial, ct_tangential, cq_axial, cq_tangential};
+        const Complex f = oscillating_normal_force_factor(freq * reduced_frequency_per_freq_);
+        const Complex f_squared = f * f;
+        const Complex inverse_det = 1.0 / determinant_.at(f, f_squared);
+        const Complex thrust = thrust_scale_ * inverse_det, torque = torque_scale_ * inverse_det;
+        return {true, thrust_[0].at(f, f_squared) * thrust, thrust_[1].at(f, f_squared) * thrust,
+                torque_[0].at(f, f_squared) * torque, torque_[1].at(f, f_squared) * torque};
     }
 
   private:
-    double x_;
-    SectionEquations eq_;
     bool loaded_;
     double reduced_frequency_per_freq_ = 0.0;
-    std::array<std::array<double, 4>, 2> at_zero_{}, per_factor_{};
+    Quadratic determinant_;
+    // Numerators of dCT and dCQ over det, per unit d lambda_x ([0]) and d lambda_t ([1]).
+    std::array<Quadratic, 2> thrust_{}, torque_{};
+    double thrust_scale_ = 0.0, torque_scale_ = 0.0;
 };
 
 } // namespace
@@ -122,20 +174,21 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
     };
     // The derivatives of one section at the azimuths that share its steady solution (one, the
     // pair gamma_c +- delta, or in axial flow every azimuth), summed.
-    const auto derivatives_at = [&](const std::vector<FrequencyResponse>& per_frequency,
+    const auto derivatives_at = [&](double x, const std::vector<FrequencyResponse>& per_frequency,
                                     std::initializer_list<Azimuth> azimuths) {
         std::vector<Complex> values(per_angle * na);
-        for (const Azimuth& azimuth : azimuths) {
-            const double s = azimuth.sin, c = azimuth.cos;
-            for (std::size_t a = 0; a < na; ++a) {
-                const auto d_inflow = angles[a] == InflowAngle::alpha
-                                          ? inflow_field.derivative_wrt_alpha(s, c)
-                                          : inflow_field.derivative_wrt_beta(s, c);
-                for (std::size_t f = 0; f < nf; ++f) {
-                    const auto d = per_frequency[f].load_derivative(d_inflow, s, c);
-                    for (std::size_t j = 0; j < load_component_count; ++j)
-                        values[a * per_angle + f * load_component_count + j] += d[j];
-                }
+        for (std::size_t a = 0; a < na; ++a) {
+            ProjectedInflow inflow;
+            for (const Azimuth& azimuth : azimuths) {
+                const double s = azimuth.sin, c = azimuth.cos;
+                inflow.add(angles[a] == InflowAngle::alpha ? inflow_field.derivative_wrt_alpha(s, c)
+                                                           : inflow_field.derivative_wrt_beta(s, c),
+                           x, s, c);
+            }
+            for (std::size_t f = 0; f < nf; ++f) {
+                const auto d = per_frequency[f].load_derivative(inflow);
+                for (std::size_t j = 0; j < load_component_count; ++j)
+                    values[a * per_angle + f * load_component_count + j] = d[j];
             }
         }
         return values;
@@ -166,11 +219,11 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
             if (!shared) solved_here = linearise(g, solve(g, airfoil, plus));
             const auto& at_plus = shared ? *shared : solved_here;
             if (delta == 0.0 || delta == pi) // the pair is one azimuth, counted twice
-                return 2.0 * derivatives_at(at_plus, {plus});
+                return 2.0 * derivatives_at(x, at_plus, {plus});
             if (fixed_nodes && !shared)
-                return derivatives_at(at_plus, {plus}) +
-                       derivatives_at(linearise(g, solve(g, airfoil, minus)), {minus});
-            return derivatives_at(at_plus, {plus, minus});
+                return derivatives_at(x, at_plus, {plus}) +
+                       derivatives_at(x, linearise(g, solve(g, airfoil, minus)), {minus});
+            return derivatives_at(x, at_plus, {plus, minus});
         };
         return integrate_ring(pair, ring_settings, report, scale);
     };
