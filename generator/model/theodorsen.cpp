@@ -50,7 +50,11 @@ std::complex<double> theodorsen(double k) {
     if (!(k >= table_low && k <= table_high)) return theodorsen_from_hankel(k);
     static const TheodorsenTable table; // built once, on first use (thread-safe)
     const double t = std::log(k);
-    return {table.real(t), table.imag(t)};
+    if (!(t > table.real.front_x() && t < table.real.back_x()))
+        return {table.real(t), table.imag(t)};
+    const std::size_t cell = table.real.cell(t); // the real and imaginary parts share their knots
+    return {table.real.value_and_slope_in_cell(cell, t).value,
+            table.imag.value_and_slope_in_cell(cell, t).value};
 }
 
 } // namespace propload
