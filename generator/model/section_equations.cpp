@@ -78,10 +78,8 @@ SectionEquations section_equations_at(const SectionGeometry& geometry, SectionIn
     return completed(eq, geometry, state.sin_phi, state.cos_phi);
 }
 
-template <class Scalar>
-ResidualPartials<Scalar> residual_partials(const SectionEquations& eq,
-                                           const SectionGeometry& geometry,
-                                           Scalar normal_force_factor) {
+AffineResidualPartials affine_residual_partials(const SectionEquations& eq,
+                                                const SectionGeometry& geometry) {
     const double cos_theta = std::cos(geometry.theta_rad), sin_theta = std::sin(geometry.theta_rad);
     // Slopes of the normal- and axial-force coefficients in alpha_b (eqs. 2.65, 2.66, 2.74):
     // cZ' = (cL' + cD) cos alpha_b + (cD' - cL) sin alpha_b,
@@ -95,12 +93,14 @@ ResidualPartials<Scalar> residual_partials(const SectionEquations& eq,
     const double dcl = eq.airfoil.lift_slope, dcd = eq.airfoil.drag_slope;
     const double normal_slope = (dcl + cd) * cos_ab + (dcd - cl) * sin_ab;
     const double axial_slope = (dcd - cl) * cos_ab - (dcl + cd) * sin_ab;
-    // d ct / d phi = -d ct / d alpha_b (eq. 2.75) with ct = cZ cos theta - cX sin theta (eq. 2.63)
-    const Scalar dct_dphi =
-        -(normal_force_factor * normal_slope * cos_theta - axial_slope * sin_theta);
-    // d cq / d phi, cq = cZ sin theta + cX cos theta (eq. 2.64)
-    const Scalar dcq_dphi =
-        -(normal_force_factor * normal_slope * sin_theta + axial_slope * cos_theta);
+    // d ct / d phi = -d ct / d alpha_b (eq. 2.75) with ct = cZ cos theta - cX sin theta (eq. 2.63),
+    // cZ' times the factor f: axial_slope sin theta - f normal_slope cos theta
+    const double dct_dphi = axial_slope * sin_theta,
+                 dct_dphi_per_factor = -normal_slope * cos_theta;
+    // d cq / d phi, cq = cZ sin theta + cX cos theta (eq. 2.64): the same with
+    // -axial_slope cos theta - f normal_slope sin theta
+    const double dcq_dphi = -axial_slope * cos_theta,
+                 dcq_dphi_per_factor = -normal_slope * sin_theta;
     const double sigma = geometry.solidity;
     const double m = eq.momentum_sign;
     const double F = eq.tip_loss.factor;
@@ -108,7 +108,7 @@ ResidualPartials<Scalar> residual_partials(const SectionEquations& eq,
     // d u / d q and d w / d q for q = lambda_a, lambda_r, lambda_x, lambda_t
     constexpr std::array<double, 4> du{1.0, 0.0, 1.0, 0.0};
     constexpr std::array<double, 4> dw{0.0, -1.0, 0.0, 1.0};
-    ResidualPartials<Scalar> out{};
+    AffineResidualPartials out{};
     for (std::size_t q = 0; q < 4; ++q) {
         const double dphi = (eq.w * du[q] - eq.u * dw[q]) / eq.lambda_p_sq;
         const double dlambda_p_sq = 2.0 * eq.u * du[q] + 2.0 * eq.w * dw[q];
@@ -116,11 +116,26 @@ ResidualPartials<Scalar> residual_partials(const SectionEquations& eq,
         const double dmomentum = 2.0 * m * (du[q] * F + eq.u * dF); // d(2 |u| F)/dq
         const double momentum = 2.0 * m * eq.u * F;
         const double own_a = q == 0 ? 1.0 : 0.0, own_r = q == 1 ? 1.0 : 0.0;
-        out.d[0][q] = 0.5 * sigma * (dlambda_p_sq * eq.ct + eq.lambda_p_sq * dct_dphi * dphi) -
-                      (dmomentum * eq.lambda_a + momentum * own_a);
-        out.d[1][q] = 0.5 * sigma * (dlambda_p_sq * eq.cq + eq.lambda_p_sq * dcq_dphi * dphi) -
-                      (dmomentum * eq.lambda_r + momentum * own_r);
+        const double blade = 0.5 * sigma * eq.lambda_p_sq * dphi;
+        out.base[0][q] = 0.5 * sigma * dlambda_p_sq * eq.ct + blade * dct_dphi -
+                         (dmomentum * eq.lambda_a + momentum * own_a);
+        out.base[1][q] = 0.5 * sigma * dlambda_p_sq * eq.cq + blade * dcq_dphi -
+                         (dmomentum * eq.lambda_r + momentum * own_r);
+        out.per_factor[0][q] = blade * dct_dphi_per_factor;
+        out.per_factor[1][q] = blade * dcq_dphi_per_factor;
     }
+    return out;
+}
+
+template <class Scalar>
+ResidualPartials<Scalar> residual_partials(const SectionEquations& eq,
+                                           const SectionGeometry& geometry,
+                                           Scalar normal_force_factor) {
+    const auto affine = affine_residual_partials(eq, geometry);
+    ResidualPartials<Scalar> out{};
+    for (std::size_t i = 0; i < 2; ++i)
+        for (std::size_t q = 0; q < 4; ++q)
+            out.d[i][q] = affine.base[i][q] + normal_force_factor * affine.per_factor[i][q];
     return out;
 }
 

@@ -82,6 +82,12 @@ template <class Scalar>
 ResidualPartials<Scalar> residual_partials(const SectionEquations& eq,
                                            const SectionGeometry& geometry,
                                            Scalar normal_force_factor);
+// The same split by the factor f, in which they are affine: d(f) = base + f per_factor (real).
+struct AffineResidualPartials {
+    std::array<std::array<double, 4>, 2> base, per_factor;
+};
+AffineResidualPartials affine_residual_partials(const SectionEquations& eq,
+                                                const SectionGeometry& geometry);
 
 extern template ResidualPartials<double> residual_partials(const SectionEquations&,
                                                            const SectionGeometry&, double);

@@ -75,22 +75,20 @@ struct Quadratic {
 };
 
 // One solved section linearised (eqs. 2.56-2.60, with cZ' times f = i k/2 + C(k), eq. 2.74). The
-// residual partials are affine in f, d(f) = d(0) + f (d(1) - d(0)), so the Cramer solution of the
-// 2x2 system and the elemental dCT, dCQ that follow (eqs. 2.67-2.68, linear in d lambda_a and
-// d lambda_r) are ratios of quadratics in f with real coefficients: computed once per section,
-// every frequency then costs one C(k), one complex division and four quadratics.
+// residual partials are affine in f, d(f) = d(0) + f (d(1) - d(0)) (affine_residual_partials), so
+// the Cramer solution of the 2x2 system and the elemental dCT, dCQ that follow (eqs. 2.67-2.68,
+// linear in d lambda_a and d lambda_r) are ratios of quadratics in f with real coefficients:
+// computed once per section, every frequency then costs one C(k), one complex division and four
+// quadratics.
 class SectionLinearisation {
   public:
     SectionLinearisation(const SectionGeometry& g, const SectionEquations& eq)
         : loaded_(eq.lambda_p_sq > 0.0 && eq.tip_loss.factor != 0.0) {
         if (!loaded_) return;
         reduced_frequency_per_freq_ = g.chord_over_tip / (2.0 * std::sqrt(eq.lambda_p_sq));
-        const auto a = residual_partials(eq, g, 0.0).d; // d(0)
-        const auto at_one = residual_partials(eq, g, 1.0).d;
-        std::array<std::array<double, 4>, 2> b{}; // d(1) - d(0)
-        for (std::size_t i = 0; i < 2; ++i)
-            for (std::size_t q = 0; q < 4; ++q)
-                b[i][q] = at_one[i][q] - a[i][q];
+        const auto partials = affine_residual_partials(eq, g);
+        const auto& a = partials.base;       // d(0)
+        const auto& b = partials.per_factor; // d(1) - d(0)
         // det = d00 d11 - d01 d10 (Cramer)
         determinant_ = Quadratic::product(a[0][0], b[0][0], a[1][1], b[1][1]) -
                        Quadratic::product(a[0][1], b[0][1], a[1][0], b[1][0]);
