@@ -1,6 +1,7 @@
-// The section solver: its solution satisfies the BEM equations (2.50, 2.51), and it is the
-// valid solution nearest to the undisturbed inflow angle (the documented rule), checked by an
-// independent fine scan that eliminates lambda_p with eq. 2.51 and looks for sign changes of f1.
+// The section solver: its solution satisfies the BEM equations (2.50, 2.51), its state is the one
+// its induced velocities define, and it is the valid solution nearest to the undisturbed inflow
+// angle (the documented rule), checked by an independent fine scan that eliminates lambda_p with
+// eq. 2.51 and looks for sign changes of f1.
 #include "model/section_solver.hpp"
 #include "test_support.hpp"
 
@@ -81,6 +82,21 @@ BOOST_AUTO_TEST_CASE(solution_satisfies_equations_and_rule) {
                                 const double scale = 0.5 * g.solidity * eq.lambda_p_sq;
                                 BOOST_TEST(std::abs(eq.f1) <= 1e-9 * scale);
                                 BOOST_TEST(std::abs(eq.f2) <= 1e-9 * scale);
+                                // The state built at the root is the one its induced velocities
+                                // define (eqs. 2.49-2.52 evaluated afresh).
+                                const auto fresh = evaluate_section_equations(
+                                    g, airfoil, in, eq.lambda_a, eq.lambda_r);
+                                const auto close = [](double a, double b) {
+                                    return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b));
+                                };
+                                BOOST_TEST(close(eq.phi, fresh.phi));
+                                BOOST_TEST(close(eq.alpha_b, fresh.alpha_b));
+                                BOOST_TEST(close(eq.lambda_p_sq, fresh.lambda_p_sq));
+                                BOOST_TEST(close(eq.ct, fresh.ct));
+                                BOOST_TEST(close(eq.cq, fresh.cq));
+                                BOOST_TEST(close(eq.tip_loss.factor, fresh.tip_loss.factor));
+                                BOOST_TEST(close(eq.tip_loss.slope, fresh.tip_loss.slope));
+                                BOOST_TEST(close(eq.airfoil.lift_slope, fresh.airfoil.lift_slope));
                                 const auto roots = scanned_solutions(g, airfoil, in);
                                 BOOST_TEST(!roots.empty());
                                 const double phi0 = std::atan2(in.axial, in.tangential);
