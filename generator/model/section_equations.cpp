@@ -71,8 +71,10 @@ SectionEquations section_equations_at(const SectionGeometry& geometry, SectionIn
     eq.u = inflow.axial + eq.lambda_a;
     eq.w = inflow.tangential - eq.lambda_r;
     eq.lambda_p_sq = eq.u * eq.u + eq.w * eq.w; // eq. 2.49
-    eq.phi = state.phi;                         // eq. 2.52
-    eq.alpha_b = geometry.theta_rad - eq.phi;   // eq. 2.2
+    // eq. 2.52 in the range of atan2(u, w), (-pi, pi]: the scan may have stepped past pi
+    const double phi = std::remainder(state.phi, 2.0 * std::numbers::pi);
+    eq.phi = phi == -std::numbers::pi ? std::numbers::pi : phi;
+    eq.alpha_b = geometry.theta_rad - eq.phi; // eq. 2.2
     eq.airfoil = state.airfoil;
     eq.tip_loss = state.tip_loss;
     return completed(eq, geometry, state.sin_phi, state.cos_phi);

@@ -153,3 +153,39 @@ BOOST_AUTO_TEST_CASE(newton_needs_no_bisection) {
         }
     }
 }
+
+// Where the disk is nearly edgewise to the flow, the retreating blade's inboard sections see the
+// tangential flow reversed (lambda_t < 0, phi0 near +-180 deg) and the scan may step past 180 deg
+// to the root: the state is still reported as eqs. 2.49-2.52 define it, phi = atan2(u, w) in
+// (-pi, pi], and it satisfies the equations.
+BOOST_AUTO_TEST_CASE(reversed_tangential_flow_states_are_the_equations_own) {
+    const Propeller& p = test::bundled_case("navy5868-9");
+    long reversed = 0;
+    for (const double J : {2.0, 3.0}) {
+        for (const double x : {0.2, 0.3, 0.5}) {
+            for (int k = 0; k < 16; ++k) {
+                const OperatingPoint op{J, 20.0 * test::deg, 85.0 * test::deg, 0.0};
+                const double gamma = 2.0 * pi * k / 16;
+                const auto g = p.section_geometry(x, op.pitch_rad);
+                const auto airfoil = p.airfoil_at(x);
+                const auto in = Propeller::inflow(op, x, gamma);
+                const auto sol = solve_section(g, airfoil, in);
+                if (sol.status != SectionStatus::newton && sol.status != SectionStatus::fallback)
+                    continue;
+                reversed += in.tangential < 0.0;
+                const auto& eq = sol.equations;
+                const auto fresh =
+                    evaluate_section_equations(g, airfoil, in, eq.lambda_a, eq.lambda_r);
+                BOOST_TEST_CONTEXT("J " << J << " x " << x << " gamma " << gamma) {
+                    BOOST_TEST((eq.phi > -pi && eq.phi <= pi));
+                    BOOST_TEST(std::abs(eq.phi - fresh.phi) <= 1e-12);
+                    BOOST_TEST(std::abs(eq.alpha_b - fresh.alpha_b) <= 1e-12);
+                    const double scale = 0.5 * g.solidity * eq.lambda_p_sq;
+                    BOOST_TEST(std::abs(fresh.f1) <= 1e-9 * scale);
+                    BOOST_TEST(std::abs(fresh.f2) <= 1e-9 * scale);
+                }
+            }
+        }
+    }
+    BOOST_TEST(reversed > 0); // the case this test is about occurs
+}
