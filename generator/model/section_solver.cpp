@@ -105,8 +105,9 @@ struct Bracket {
     double residual_lo, residual_hi;
 };
 
-// sin and cos of a + d from those of a, for |d| within a scan step or two: the Taylor series of
-// sin d and cos d to d^7 and d^8 (the next terms are below 1e-24 of them at |d| = 2 deg).
+// sin and cos of a + d from those of a, for |d| within a scan step (1 deg): the Taylor series of
+// sin d and cos d to d^7 and d^8 (the first terms left out are 2e-20 of sin d and 7e-25 of cos d
+// at 1 deg, below round-off).
 struct SinCos {
     double sin, cos;
 };
@@ -182,7 +183,8 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     // Inflows are bounded (J <= 20): no overflow for std::hypot to guard against, at its cost.
     const double speed = std::sqrt(speed_sq);
     // sin and cos at the scan points, stepped by rotation through +-scan_step (the residual's
-    // sign is all the scan needs; the roots are refined with sin and cos evaluated afresh)
+    // sign is all the scan needs; a root is refined from sin and cos of its bracket's lower end
+    // evaluated afresh)
     const double step_sin = std::sin(scan_step), step_cos = std::cos(scan_step);
     double sin_at[2] = {inflow.axial / speed, inflow.axial / speed};
     double cos_at[2] = {inflow.tangential / speed, inflow.tangential / speed};
