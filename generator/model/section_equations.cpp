@@ -72,8 +72,10 @@ SectionEquations section_equations_at(const SectionGeometry& geometry, SectionIn
     eq.w = inflow.tangential - eq.lambda_r;
     eq.lambda_p_sq = eq.u * eq.u + eq.w * eq.w; // eq. 2.49
     // eq. 2.52 in the range of atan2(u, w), (-pi, pi]: the scan may have stepped past pi
-    const double phi = std::remainder(state.phi, 2.0 * std::numbers::pi);
-    eq.phi = phi == -std::numbers::pi ? std::numbers::pi : phi;
+    constexpr double pi = std::numbers::pi;
+    const bool inside = state.phi > -pi && state.phi <= pi;
+    const double phi = inside ? state.phi : std::remainder(state.phi, 2.0 * pi);
+    eq.phi = phi == -pi ? pi : phi;
     eq.alpha_b = geometry.theta_rad - eq.phi; // eq. 2.2
     eq.airfoil = state.airfoil;
     eq.tip_loss = state.tip_loss;
