@@ -10,6 +10,7 @@ function(propload_test name)
 endfunction()
 
 propload_test(test_cubic_spline)
+propload_test(test_polar)
 propload_test(test_section_equations)
 propload_test(test_section_solver)
 propload_test(test_steady_symmetry)

@@ -23,6 +23,11 @@ class AirfoilSet {
         SectionCoefficients at(double alpha_b_rad) const {
             return only_ ? only_->at(alpha_b_rad) : blended(alpha_b_rad);
         }
+        LiftDrag lift_drag_at(double alpha_b_rad) const {
+            if (only_) return only_->lift_drag_at(alpha_b_rad);
+            const auto c = blended(alpha_b_rad);
+            return {c.lift, c.drag};
+        }
 
       private:
         friend class AirfoilSet;

@@ -3,6 +3,7 @@
 // interpolated by natural cubic splines (thesis sec. 3.3). Angles in radians.
 #include "cubic_spline.hpp"
 
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,11 @@ struct SectionCoefficients {
     double drag_slope; // dcD / dalpha_b, per radian
 };
 
+// cL and cD without their slopes.
+struct LiftDrag {
+    double lift, drag;
+};
+
 class Polar {
   public:
     explicit Polar(PolarTable table);
@@ -31,6 +37,9 @@ class Polar {
     // flat plate, whose cL = sin 2a and cD ~ sin^2 a repeat every 180 deg), and held at its end
     // values where even that leaves its range.
     SectionCoefficients at(double alpha_b_rad) const;
+    // cL and cD alone, as at() gives them: inline, for the section solver's scan, which needs
+    // them at every step.
+    inline LiftDrag lift_drag_at(double alpha_b_rad) const;
 
     const PolarTable& table() const { return table_; }
 
@@ -39,5 +48,18 @@ class Polar {
     CubicSpline lift_, drag_;
     bool covers_full_circle_;
 };
+
+LiftDrag Polar::lift_drag_at(double alpha_b_rad) const {
+    // at()'s common case: an angle inside [-pi, pi) (no wrap) and inside the table's range.
+    constexpr double pi = std::numbers::pi;
+    const double alpha = alpha_b_rad;
+    if (alpha >= -pi && alpha < pi - 1e-9 && alpha > lift_.front_x() && alpha < lift_.back_x()) {
+        const std::size_t i = lift_.cell(alpha);
+        return {lift_.value_and_slope_in_cell(i, alpha).value,
+                drag_.value_and_slope_in_cell(i, alpha).value};
+    }
+    const auto c = at(alpha);
+    return {c.lift, c.drag};
+}
 
 } // namespace propload

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <utility>
 
 namespace propload {
 
@@ -38,13 +39,10 @@ class PhiResidual {
     // The same with the airfoil coefficients at phi given.
     Value operator()(double phi, double s, double c, const SectionCoefficients& coeff) const {
         const double abs_s = std::abs(s), sign_s = s < 0.0 ? -1.0 : 1.0;
-        const double ct = coeff.lift * c - coeff.drag * s;
-        const double cq = coeff.lift * s + coeff.drag * c;
         const auto tip = prandtl_tip_loss(geometry_.tip_loss_exponent_scale, s, c);
         const double F = tip.factor;
         const double quarter_sigma = 0.25 * geometry_.solidity;
-        const double A = abs_s * s * F - quarter_sigma * ct;
-        const double B = abs_s * c * F + quarter_sigma * cq;
+        const auto [A, B] = force_terms(s, c, F, {coeff.lift, coeff.drag});
         // d/dphi, with d alpha_b = -d phi: d cL = -cL' d phi, d cD = -cD' d phi
         const double dct =
             -coeff.lift_slope * c - coeff.lift * s + coeff.drag_slope * s - coeff.drag * c;
@@ -65,6 +63,16 @@ class PhiResidual {
     SectionCoefficients airfoil_at(double phi) const {
         return airfoil_.at(geometry_.theta_rad - phi); // eq. 2.2
     }
+    LiftDrag lift_drag_at(double phi) const {
+        return airfoil_.lift_drag_at(geometry_.theta_rad - phi);
+    }
+
+    // R alone (the scan's value), from cL and cD at phi.
+    double residual_only(double s, double c, LiftDrag coeff) const {
+        const double F = prandtl_tip_loss(geometry_.tip_loss_exponent_scale, s, c).factor;
+        const auto [A, B] = force_terms(s, c, F, coeff);
+        return inflow_.axial * B - inflow_.tangential * A;
+    }
 
     // With d = phi - phi0 (lambda_x = V sin phi0, lambda_t = V cos phi0) the residual reads
     //   R = V (T1 - F T2),  T1 = sigma/4 (cL cos d - cD sin d),  T2 = |sin phi| sin d,
@@ -72,7 +80,7 @@ class PhiResidual {
     // sign, so has R whatever F: the scan, which needs only the sign, then takes it from the polar
     // alone, without the tip loss (all of its steps but those next to a root). The margin keeps
     // away from signs that round-off in R could turn. Returns +1 or -1, or 0 where F decides.
-    double sign_without_tip_loss(double s, double c, const SectionCoefficients& coeff) const {
+    double sign_without_tip_loss(double s, double c, LiftDrag coeff) const {
         const double sin_d = s * cos_phi0_ - c * sin_phi0_, cos_d = c * cos_phi0_ + s * sin_phi0_;
         const double quarter_sigma = 0.25 * geometry_.solidity;
         const double t1 = quarter_sigma * (coeff.lift * cos_d - coeff.drag * sin_d);
@@ -94,6 +102,14 @@ class PhiResidual {
     }
 
   private:
+    // A = |sin phi| sin phi F - sigma ct / 4, B = |sin phi| cos phi F + sigma cq / 4
+    std::pair<double, double> force_terms(double s, double c, double F, LiftDrag coeff) const {
+        const double abs_s = std::abs(s), quarter_sigma = 0.25 * geometry_.solidity;
+        const double ct = coeff.lift * c - coeff.drag * s;
+        const double cq = coeff.lift * s + coeff.drag * c;
+        return {abs_s * s * F - quarter_sigma * ct, abs_s * c * F + quarter_sigma * cq};
+    }
+
     const SectionGeometry& geometry_;
     const AirfoilSet::AtRadius& airfoil_;
     SectionInflow inflow_;
@@ -190,9 +206,9 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     double cos_at[2] = {inflow.tangential / speed, inflow.tangential / speed};
     // R at the last scan point of each side, or only its sign (PhiResidual::sign_without_tip_loss)
     const auto scanned = [&](double phi, double s, double c) {
-        const auto coeff = residual.airfoil_at(phi);
+        const auto coeff = residual.lift_drag_at(phi);
         const double sign = residual.sign_without_tip_loss(s, c, coeff);
-        return std::pair{sign != 0.0 ? sign : residual(phi, s, c, coeff).residual, sign != 0.0};
+        return std::pair{sign != 0.0 ? sign : residual.residual_only(s, c, coeff), sign != 0.0};
     };
     const auto [at_phi0, phi0_is_sign] = scanned(phi0, sin_at[0], cos_at[0]);
     double previous[2] = {at_phi0, at_phi0};
@@ -214,8 +230,9 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             previous_is_sign[side] = b_is_sign;
             if (!sign_change(ra, rb)) continue;
             // The bracket's ends with their values, for the first secant step.
-            if (a_is_sign) ra = residual(a, s, c).residual;
-            if (b_is_sign) rb = residual(b, sin_at[side], cos_at[side]).residual;
+            if (a_is_sign) ra = residual.residual_only(s, c, residual.lift_drag_at(a));
+            if (b_is_sign)
+                rb = residual.residual_only(sin_at[side], cos_at[side], residual.lift_drag_at(b));
             const Root root =
                 refine_root(residual, a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra});
             if (!residual.valid(root.at_root)) continue;

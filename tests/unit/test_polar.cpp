@@ -1,0 +1,65 @@
+// A polar's coefficients: wrapped into [-pi, pi), continued with period pi beyond a table that
+// covers less than the circle (cL = sin 2a, cD ~ sin^2 a repeat every 180 deg), and the scan's
+// values alone (lift_drag_at) equal to at()'s, bit for bit, at every angle.
+#include "model/polar.hpp"
+
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+using namespace propload;
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// A flat plate's cL = sin 2a, cD = 0.01 + 2 sin^2 a, tabulated every 2 deg over [low, high] deg.
+Polar flat_plate(double low_deg, double high_deg) {
+    PolarTable t;
+    for (double a = low_deg; a <= high_deg + 1e-9; a += 2.0) {
+        const double r = a * pi / 180.0;
+        t.alpha_rad.push_back(r);
+        t.lift.push_back(std::sin(2.0 * r));
+        t.drag.push_back(0.01 + 2.0 * std::sin(r) * std::sin(r));
+    }
+    t.source = "flat plate";
+    return Polar(t);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(values_alone_equal_the_coefficients) {
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> angle(-4.0 * pi, 4.0 * pi);
+    for (const auto& polar : {flat_plate(-180.0, 180.0), flat_plate(-20.0, 30.0)}) {
+        std::vector<double> angles{-pi, pi, 0.0, -0.0, pi - 1e-10, -pi + 1e-12, 3.0 * pi};
+        for (int k = 0; k < 5000; ++k)
+            angles.push_back(angle(random));
+        for (const double a : angles) {
+            const auto full = polar.at(a);
+            const auto alone = polar.lift_drag_at(a);
+            BOOST_TEST(alone.lift == full.lift, "alpha " << a);
+            BOOST_TEST(alone.drag == full.drag, "alpha " << a);
+        }
+    }
+}
+
+BOOST_AUTO_TEST_CASE(wraps_and_continues_with_period_pi) {
+    const Polar circle = flat_plate(-180.0, 180.0), part = flat_plate(-20.0, 30.0);
+    for (const double deg : {-170.0, -95.0, -10.0, 5.0, 25.0, 100.0, 175.0}) {
+        const double a = deg * pi / 180.0;
+        // The whole circle's table interpolates the plate; the angle wraps with period 2 pi (to the
+        // round-off of a + 2 pi).
+        BOOST_TEST(std::abs(circle.at(a).lift - std::sin(2.0 * a)) < 1e-4);
+        BOOST_TEST(std::abs(circle.at(a + 2.0 * pi).lift - circle.at(a).lift) < 1e-12);
+        // The part table continues with period pi: 100 deg reads as -80 deg, held at its end
+        // value -20 deg where even that leaves its range; inside it, the table itself.
+        if (deg >= -20.0 && deg <= 30.0)
+            BOOST_TEST(std::abs(part.at(a).lift - std::sin(2.0 * a)) < 1e-4);
+    }
+    BOOST_TEST(std::abs(part.at(160.0 * pi / 180.0).lift - std::sin(2.0 * (-20.0) * pi / 180.0)) <
+               1e-12);
+}
