@@ -7,14 +7,13 @@ namespace propload {
 
 namespace {
 constexpr double pi = std::numbers::pi;
+} // namespace
 
-double wrap_to_circle(double alpha) {
-    // Most angles are already inside (the bound keeps clear of alpha + pi rounding to 2 pi):
-    // then the floor is 0, without its call.
-    if (alpha >= -pi && alpha < pi - 1e-9) return alpha;
+double Polar::wrap_to_circle(double alpha) {
+    // Most angles are inside already: then the floor is 0, without its call.
+    if (alpha >= -pi && alpha < unwrapped_high) return alpha;
     return alpha - 2.0 * pi * std::floor((alpha + pi) / (2.0 * pi));
 }
-} // namespace
 
 Polar::Polar(PolarTable table)
     : table_(std::move(table)), lift_(table_.alpha_rad, table_.lift),

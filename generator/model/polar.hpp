@@ -44,16 +44,21 @@ class Polar {
     const PolarTable& table() const { return table_; }
 
   private:
+    // Angles in [-pi, this) are inside the circle already: no wrap (the bound keeps clear of
+    // alpha + pi rounding to 2 pi).
+    static constexpr double unwrapped_high = std::numbers::pi - 1e-9;
+    static double wrap_to_circle(double alpha);
+
     PolarTable table_;
     CubicSpline lift_, drag_;
     bool covers_full_circle_;
 };
 
 LiftDrag Polar::lift_drag_at(double alpha_b_rad) const {
-    // at()'s common case: an angle inside [-pi, pi) (no wrap) and inside the table's range.
-    constexpr double pi = std::numbers::pi;
+    // at()'s common case: an angle that needs no wrap, inside the table's range.
     const double alpha = alpha_b_rad;
-    if (alpha >= -pi && alpha < pi - 1e-9 && alpha > lift_.front_x() && alpha < lift_.back_x()) {
+    if (alpha >= -std::numbers::pi && alpha < unwrapped_high && alpha > lift_.front_x() &&
+        alpha < lift_.back_x()) {
         const std::size_t i = lift_.cell(alpha);
         return {lift_.value_and_slope_in_cell(i, alpha).value,
                 drag_.value_and_slope_in_cell(i, alpha).value};

@@ -131,21 +131,4 @@ AffineResidualPartials affine_residual_partials(const SectionEquations& eq,
     return out;
 }
 
-template <class Scalar>
-ResidualPartials<Scalar> residual_partials(const SectionEquations& eq,
-                                           const SectionGeometry& geometry,
-                                           Scalar normal_force_factor) {
-    const auto affine = affine_residual_partials(eq, geometry);
-    ResidualPartials<Scalar> out{};
-    for (std::size_t i = 0; i < 2; ++i)
-        for (std::size_t q = 0; q < 4; ++q)
-            out.d[i][q] = affine.base[i][q] + normal_force_factor * affine.per_factor[i][q];
-    return out;
-}
-
-template ResidualPartials<double> residual_partials(const SectionEquations&, const SectionGeometry&,
-                                                    double);
-template ResidualPartials<std::complex<double>>
-residual_partials(const SectionEquations&, const SectionGeometry&, std::complex<double>);
-
 } // namespace propload

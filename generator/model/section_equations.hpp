@@ -16,7 +16,6 @@
 #include "airfoil_set.hpp"
 
 #include <array>
-#include <complex>
 
 namespace propload {
 
@@ -70,28 +69,15 @@ SectionEquations section_equations_at(const SectionGeometry& geometry, SectionIn
                                       const InflowAngleState& state);
 
 // The partial derivatives of (f1, f2) with respect to q = (lambda_a, lambda_r, lambda_x,
-// lambda_t). The normal-force slope cZ' is multiplied by normal_force_factor wherever it enters
-// (1 for the steady Jacobian; i k/2 + C(k) for the oscillating section, eq. 2.74, applied to the
-// whole of cZ', drag terms included, as the thesis prints it).
-template <class Scalar>
-struct ResidualPartials {
-    // [equation][q], q = 0 lambda_a, 1 lambda_r, 2 lambda_x, 3 lambda_t
-    std::array<std::array<Scalar, 4>, 2> d;
-};
-template <class Scalar>
-ResidualPartials<Scalar> residual_partials(const SectionEquations& eq,
-                                           const SectionGeometry& geometry,
-                                           Scalar normal_force_factor);
-// The same split by the factor f, in which they are affine: d(f) = base + f per_factor (real).
+// lambda_t), with the normal-force slope cZ' multiplied by a factor f wherever it enters (1 for
+// the steady Jacobian; i k/2 + C(k) for the oscillating section, eq. 2.74, applied to the whole
+// of cZ', drag terms included, as the thesis prints it). They are affine in f:
+// d(f) = base + f per_factor, both real; [equation][q], q = 0 lambda_a, 1 lambda_r,
+// 2 lambda_x, 3 lambda_t.
 struct AffineResidualPartials {
     std::array<std::array<double, 4>, 2> base, per_factor;
 };
 AffineResidualPartials affine_residual_partials(const SectionEquations& eq,
                                                 const SectionGeometry& geometry);
-
-extern template ResidualPartials<double> residual_partials(const SectionEquations&,
-                                                           const SectionGeometry&, double);
-extern template ResidualPartials<std::complex<double>>
-residual_partials(const SectionEquations&, const SectionGeometry&, std::complex<double>);
 
 } // namespace propload

@@ -20,6 +20,7 @@ class PhiResidual {
   public:
     PhiResidual(const SectionGeometry& g, const AirfoilSet::AtRadius& a, SectionInflow in)
         : geometry_(g), airfoil_(a), inflow_(in) {
+        // Inflows are bounded (J <= 20): no overflow for std::hypot to guard against.
         const double speed = std::sqrt(in.axial * in.axial + in.tangential * in.tangential);
         sin_phi0_ = speed > 0.0 ? in.axial / speed : 0.0;
         cos_phi0_ = speed > 0.0 ? in.tangential / speed : 1.0;
@@ -91,6 +92,10 @@ class PhiResidual {
         if (std::max(t1, t1 - t2) < -margin) return -1.0;
         return 0.0;
     }
+
+    // sin and cos of phi0 = atan2(lambda_x, lambda_t)
+    double sin_phi0() const { return sin_phi0_; }
+    double cos_phi0() const { return cos_phi0_; }
 
     bool valid(const Value& v) const {
         return v.alignment > 0.0 && v.state.lambda_p * v.state.lambda_p > trivial_tolerance;
@@ -196,14 +201,12 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             SectionStatus::no_flow};
     }
     const double phi0 = std::atan2(inflow.axial, inflow.tangential);
-    // Inflows are bounded (J <= 20): no overflow for std::hypot to guard against, at its cost.
-    const double speed = std::sqrt(speed_sq);
     // sin and cos at the scan points, stepped by rotation through +-scan_step (the residual's
     // sign is all the scan needs; a root is refined from sin and cos of its bracket's lower end
     // evaluated afresh)
     const double step_sin = std::sin(scan_step), step_cos = std::cos(scan_step);
-    double sin_at[2] = {inflow.axial / speed, inflow.axial / speed};
-    double cos_at[2] = {inflow.tangential / speed, inflow.tangential / speed};
+    double sin_at[2] = {residual.sin_phi0(), residual.sin_phi0()};
+    double cos_at[2] = {residual.cos_phi0(), residual.cos_phi0()};
     // R at the last scan point of each side, or only its sign (PhiResidual::sign_without_tip_loss)
     const auto scanned = [&](double phi, double s, double c) {
         const auto coeff = residual.lift_drag_at(phi);

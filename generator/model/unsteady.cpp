@@ -107,19 +107,18 @@ class SectionLinearisation {
                                   Quadratic::product(a[0][0], b[0][0], a[1][q], b[1][q]);
             // eqs. 2.67-2.68 with |u|: d(4 x |u| lambda_a F / pi) and d(4 x^2 |u| lambda_r F / pi),
             // with du = dx + d lambda_a, dw = dt - d lambda_r, dF = F' (w du - u dw) / lambda_p^2:
-            // k0 + ka d lambda_a + kr d lambda_r.
+            // k (k0 + ka d lambda_a + kr d lambda_r), k = 4 x sign(u) / pi for dCT, times x for
+            // dCQ.
             const double dphi_inflow = (w * dx - u * dt) / p2;
-            const auto response = [&](double lambda, double k_own_a, double k_own_r) {
+            const auto response = [&](double lambda, double k_own_a, double k_own_r, double k) {
                 const double k0 = lambda * F * dx + u * lambda * dF_dphi * dphi_inflow;
                 const double ka = lambda * F + u * lambda * dF_dphi * w / p2 + k_own_a;
                 const double kr = u * lambda * dF_dphi * u / p2 + k_own_r;
-                return Quadratic::combination(k0, determinant_, ka, n_a, kr, n_r);
+                return Quadratic::combination(k * k0, determinant_, k * ka, n_a, k * kr, n_r);
             };
-            thrust_[input] = response(eq.lambda_a, u * F, 0.0);
-            torque_[input] = response(eq.lambda_r, 0.0, u * F);
+            thrust_[input] = response(eq.lambda_a, u * F, 0.0, scale);
+            torque_[input] = response(eq.lambda_r, 0.0, u * F, scale * x);
         }
-        thrust_scale_ = scale;
-        torque_scale_ = scale * x;
     }
 
     FrequencyResponse at(double freq) const {
@@ -128,9 +127,10 @@ class SectionLinearisation {
         const Complex f = oscillating_normal_force_factor(freq * reduced_frequency_per_freq_);
         const Complex f_squared = f * f;
         const Complex inverse_det = 1.0 / determinant_.at(f, f_squared);
-        const Complex thrust = thrust_scale_ * inverse_det, torque = torque_scale_ * inverse_det;
-        return {true, thrust_[0].at(f, f_squared) * thrust, thrust_[1].at(f, f_squared) * thrust,
-                torque_[0].at(f, f_squared) * torque, torque_[1].at(f, f_squared) * torque};
+        return {true, thrust_[0].at(f, f_squared) * inverse_det,
+                thrust_[1].at(f, f_squared) * inverse_det,
+                torque_[0].at(f, f_squared) * inverse_det,
+                torque_[1].at(f, f_squared) * inverse_det};
     }
 
   private:
@@ -139,7 +139,6 @@ class SectionLinearisation {
     Quadratic determinant_;
     // Numerators of dCT and dCQ over det, per unit d lambda_x ([0]) and d lambda_t ([1]).
     std::array<Quadratic, 2> thrust_{}, torque_{};
-    double thrust_scale_ = 0.0, torque_scale_ = 0.0;
 };
 
 } // namespace

@@ -27,7 +27,10 @@ void check_partials(const Propeller& propeller, double x, double pitch, std::arr
     const auto airfoil = propeller.airfoils().at_radius(
         propeller.geometry().ndr_of_radius(x * propeller.geometry().tip_radius_m));
     const auto eq = evaluate_section_equations(g, airfoil, {q[2], q[3]}, q[0], q[1]);
-    const auto analytic = residual_partials(eq, g, 1.0);
+    const auto partials = affine_residual_partials(eq, g); // the steady Jacobian: factor 1
+    const auto analytic = [&](std::size_t e, std::size_t k) {
+        return partials.base[e][k] + partials.per_factor[e][k];
+    };
     for (std::size_t k = 0; k < 4; ++k) {
         const double h = 1e-6;
         auto plus = q, minus = q;
@@ -38,7 +41,7 @@ void check_partials(const Propeller& propeller, double x, double pitch, std::arr
             const double fd = (fp[e] - fm[e]) / (2.0 * h);
             BOOST_TEST_CONTEXT("x " << x << " equation " << e << " q " << k << " state " << q[0]
                                     << ' ' << q[1] << ' ' << q[2] << ' ' << q[3]) {
-                BOOST_TEST(std::abs(analytic.d[e][k] - fd) <= 1e-6 * (1.0 + std::abs(fd)));
+                BOOST_TEST(std::abs(analytic(e, k) - fd) <= 1e-6 * (1.0 + std::abs(fd)));
             }
         }
     }
