@@ -1,5 +1,24 @@
-find_package(LibXml2 REQUIRED)
+find_package(EXPAT REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+
+# The XML parser (expat) and the option parser (Boost.Program_options): static archives in the
+# propload executable, which sets PROPLOAD_LINK_ARCHIVES, shared libraries everywhere else. With
+# libstdc++ and libgcc linked statically too, a model command loads no shared library beyond libc
+# and libm, and starts in about the time of /bin/true (README, "Where the time goes").
+find_library(PROPLOAD_EXPAT_ARCHIVE NAMES libexpat.a)
+find_library(PROPLOAD_BOOST_PO_ARCHIVE NAMES libboost_program_options.a)
+if(NOT PROPLOAD_SANITIZE AND NOT PROPLOAD_FUZZ AND PROPLOAD_EXPAT_ARCHIVE AND PROPLOAD_BOOST_PO_ARCHIVE)
+  set(PROPLOAD_STATIC_EXECUTABLE ON)
+else()
+  set(PROPLOAD_STATIC_EXECUTABLE OFF)
+endif()
+set(use_archives $<BOOL:$<TARGET_PROPERTY:PROPLOAD_LINK_ARCHIVES>>)
+add_library(propload_xml_parser INTERFACE)
+target_link_libraries(propload_xml_parser INTERFACE $<IF:${use_archives},${PROPLOAD_EXPAT_ARCHIVE},EXPAT::EXPAT>)
+target_include_directories(propload_xml_parser INTERFACE ${EXPAT_INCLUDE_DIRS})
+add_library(propload_option_parser INTERFACE)
+target_link_libraries(propload_option_parser INTERFACE Boost::headers
+                      $<IF:${use_archives},${PROPLOAD_BOOST_PO_ARCHIVE},Boost::program_options>)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(Threads REQUIRED)
 
@@ -40,7 +59,7 @@ add_library(propload_io STATIC
   io/xml_document.cpp
   io/case_file.cpp
   io/companion_library.cpp)
-target_link_libraries(propload_io PUBLIC propload_model LibXml2::LibXml2 PRIVATE propload_warnings)
+target_link_libraries(propload_io PUBLIC propload_model propload_xml_parser PRIVATE propload_warnings)
 set_source_files_properties(io/companion_library.cpp PROPERTIES COMPILE_DEFINITIONS
                             PROPLOAD_COMPANION_INSTALL_DIR="../${CMAKE_INSTALL_LIBDIR}/propload")
 # Position-independent: the Python extension links the model and the case reader.
@@ -85,7 +104,7 @@ add_library(propload_cli STATIC
   cli/provenance.cpp
   cli/guarded_run.cpp)
 target_compile_definitions(propload_cli PRIVATE PROPLOAD_VERSION="${PROJECT_VERSION}")
-target_link_libraries(propload_cli PUBLIC propload_io Boost::program_options PRIVATE propload_warnings)
+target_link_libraries(propload_cli PUBLIC propload_io propload_option_parser PRIVATE propload_warnings)
 set_target_properties(propload_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # generate, inspect, export, lookup: loaded by propload only when one of them runs, so that the
@@ -104,5 +123,9 @@ add_executable(propload
 add_dependencies(propload propload_xfoil_no_fpe_traps propload_table_commands)
 target_link_libraries(propload PRIVATE propload_cli propload_xfoil propload_io ${CMAKE_DL_LIBS} propload_warnings)
 
-set_target_properties(propload PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
+set_target_properties(propload PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE PROPLOAD_LINK_ARCHIVES ${PROPLOAD_STATIC_EXECUTABLE})
+if(PROPLOAD_STATIC_EXECUTABLE)
+  # The table-commands module links the shared libstdc++: the two meet only at its C entry point.
+  target_link_options(propload PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 install(TARGETS propload RUNTIME DESTINATION bin)

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(g++ cmake make pkg-config libeigen3-dev libhdf5-dev hdf5-tools
-          libboost-program-options-dev libboost-test-dev libxml2-dev libxml2-utils
+          libboost-program-options-dev libboost-test-dev libexpat1-dev libxml2-utils
           xfoil python3 python3-numpy python3-h5py python3-matplotlib python3-scipy
           python3-dev pybind11-dev python3-pytest)
 if [[ "${PROPLOAD_MPI:-0}" == "1" ]]; then

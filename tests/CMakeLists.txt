@@ -39,7 +39,7 @@ propload_cli(eval_json 0 "\"CFx\": [-0-9.e]+, \"CFy\": .*\"converged\": true" ev
 propload_cli(eval_text 0 "converged yes" eval --case ${navy} --J 0.6 --beta75-deg 25 --alpha-deg 10)
 propload_cli(sweep_csv 0 "^J,pitch_deg,beta75_deg,alpha_deg,beta_deg,CFx,CFy,CFz,CMx,CMy,CMz,CT,CP,eta,converged" sweep --case ${navy} --J 0:1:0.5 --beta75-deg 25)
 propload_cli(best_pitch 0 "\"eta\": 0\\.[5-9]" best-pitch --case ${navy} --J 1.0 --json)
-propload_cli(malformed_xml 2 "malformed.xml:10: malformed XML: Opening and ending tag mismatch" eval --case ${bad}/malformed.xml --J 0.5 --pitch-deg 20)
+propload_cli(malformed_xml 2 "malformed.xml:10: malformed XML: mismatched tag: <TwistTable> of line 7 is closed by another name" eval --case ${bad}/malformed.xml --J 0.5 --pitch-deg 20)
 propload_cli(missing_attribute 2 "missing_attribute.xml:2: <PropGeometry>: missing attribute 'tipRadius'" eval --case ${bad}/missing_attribute.xml --J 0.5 --pitch-deg 20)
 propload_cli(missing_polar 2 "missing_polar.xml:13: CoefTable: .*nonexistent.polar: cannot open polar file" eval --case ${bad}/missing_polar.xml --J 0.5 --pitch-deg 20)
 propload_cli(short_polar 2 "short.polar: polar covers .-12, 20. deg; the solver needs at least .-90, 90. deg" eval --case ${bad}/short_polar.xml --J 0.5 --pitch-deg 20)

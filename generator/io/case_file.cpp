@@ -25,7 +25,7 @@ struct BladeTableOptions {
     bool strict;  // refuse a table that does not span the blade
 };
 
-NumberTable blade_rows(const XmlDocument& doc, const xmlNode* node, const std::string& field) {
+NumberTable blade_rows(const XmlDocument& doc, const XmlElement* node, const std::string& field) {
     auto t = parse_number_table(doc.content(node), {2, 2}, doc.path(), XmlDocument::line_of(node),
                                 field);
     if (t.rows.size() < 2) doc.fail(node, field + ": at least 2 rows are needed");
@@ -43,7 +43,7 @@ double linear_extension(const std::vector<double>& ndr, const std::vector<double
 // Converts the table's radial column to ndr. A table that does not reach the hub or the tip
 // (NACA reports give 0.2 R to 0.975 R) is extended linearly to them, chord clamped at 0, with a
 // warning; with geometrySpan="strict" it is refused.
-CubicSpline blade_table(const XmlDocument& doc, const xmlNode* node, const std::string& field,
+CubicSpline blade_table(const XmlDocument& doc, const XmlElement* node, const std::string& field,
                         const BladeTableOptions& o, std::vector<std::string>& warnings) {
     const auto t = blade_rows(doc, node, field);
     std::vector<double> ndr, value;
@@ -88,10 +88,10 @@ CubicSpline blade_table(const XmlDocument& doc, const xmlNode* node, const std::
 
 CaseFile read_case_file(const std::string& path, bool strict_geometry) {
     const XmlDocument reader(path, "Propeller", "case file");
-    const xmlNode* root = reader.root();
+    const XmlElement* root = reader.root();
     const std::string name = reader.attribute(root, "name");
 
-    const xmlNode* geometry_node = reader.child(root, "PropGeometry");
+    const XmlElement* geometry_node = reader.child(root, "PropGeometry");
     BladeGeometry geometry;
     const double blades = reader.number(geometry_node, "bladeCount");
     if (!(blades >= 1.0) || blades != std::floor(blades) || blades > 64) {
@@ -125,10 +125,10 @@ CaseFile read_case_file(const std::string& path, bool strict_geometry) {
         blade_table(reader, reader.child(geometry_node, "TwistTable"), "TwistTable",
                     {r_over_r, hub_ratio, deg, false, strict}, warnings);
 
-    const xmlNode* set_node = reader.child(root, "AirfoilSet");
+    const XmlElement* set_node = reader.child(root, "AirfoilSet");
     std::vector<AirfoilSet::Section> sections;
     const auto directory = std::filesystem::path(path).parent_path();
-    for (const xmlNode* n : reader.children(set_node)) {
+    for (const XmlElement* n : reader.children(set_node)) {
         if (XmlDocument::name_of(n) != "CoefTable") {
             reader.fail(n, "unexpected element <" + XmlDocument::name_of(n) + "> in <AirfoilSet>");
         }

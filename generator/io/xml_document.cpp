@@ -3,32 +3,86 @@
 #include "input_error.hpp"
 #include "text_file.hpp"
 
-#include <libxml/SAX2.h>
-#include <libxml/parser.h>
+#include <expat.h>
 
 #include <charconv>
+#include <climits>
 #include <cmath>
+#include <memory>
 
 namespace propload {
 
 namespace {
 
-// Entity declarations stop the parse: the inputs need none, and a few kilobytes of them can
-// expand to gigabytes (libxml2 substitutes entities in attribute values while it parses).
-struct EntityRefusal {
-    long line = 0; // of the first declaration; 0 when there is none
+// Deeper nesting is refused: the inputs need four levels.
+constexpr std::size_t max_element_depth = 256;
+
+// What the expat callbacks build: the elements in document order and the stack of open ones.
+// The first problem found stops the parse.
+struct TreeBuilder {
+    XML_Parser parser = nullptr;
+    std::deque<XmlElement>* elements = nullptr;
+    std::vector<XmlElement*> open;
+    std::string problem;
+    long problem_line = 0;
+
+    void stop(const std::string& what) {
+        if (problem.empty()) {
+            problem = what;
+            problem_line = static_cast<long>(XML_GetCurrentLineNumber(parser));
+        }
+        XML_StopParser(parser, XML_FALSE);
+    }
 };
 
-void refuse_entity(void* context, const xmlChar*, int, const xmlChar*, const xmlChar*, xmlChar*) {
-    auto* parser = static_cast<xmlParserCtxtPtr>(context);
-    auto* refusal = static_cast<EntityRefusal*>(parser->_private);
-    if (refusal->line == 0) refusal->line = xmlSAX2GetLineNumber(context);
-    xmlStopParser(parser);
+void start_element(void* data, const XML_Char* name, const XML_Char** attributes) {
+    auto* builder = static_cast<TreeBuilder*>(data);
+    if (builder->open.size() >= max_element_depth) {
+        builder->stop("elements nested deeper than " + std::to_string(max_element_depth));
+        return;
+    }
+    XmlElement& element = builder->elements->emplace_back();
+    element.name = name;
+    element.line = static_cast<long>(XML_GetCurrentLineNumber(builder->parser));
+    for (const XML_Char** a = attributes; a[0]; a += 2)
+        element.attributes.emplace_back(a[0], a[1]);
+    if (!builder->open.empty()) builder->open.back()->children.push_back(&element);
+    builder->open.push_back(&element);
+}
+
+void end_element(void* data, const XML_Char*) {
+    static_cast<TreeBuilder*>(data)->open.pop_back();
+}
+
+void character_data(void* data, const XML_Char* text, int length) {
+    auto* builder = static_cast<TreeBuilder*>(data);
+    if (!builder->open.empty())
+        builder->open.back()->text.append(text, static_cast<std::size_t>(length));
+}
+
+// Entity declarations stop the parse: the inputs need none, and a few kilobytes of them can
+// expand to gigabytes.
+void refuse_entity(void* data, const XML_Char*, int, const XML_Char*, int, const XML_Char*,
+                   const XML_Char*, const XML_Char*, const XML_Char*) {
+    static_cast<TreeBuilder*>(data)->stop("entity declarations are not allowed");
 }
 
 struct ParserDeleter {
-    void operator()(xmlParserCtxt* c) const { xmlFreeParserCtxt(c); }
+    void operator()(XML_ParserStruct* p) const { XML_ParserFree(p); }
 };
+
+// expat's description of a malformed document, with the element left open when a closing tag
+// does not match it.
+std::string malformed_message(const TreeBuilder& builder) {
+    const XML_Error code = XML_GetErrorCode(builder.parser);
+    std::string message = XML_ErrorString(code);
+    if (code == XML_ERROR_TAG_MISMATCH && !builder.open.empty()) {
+        const XmlElement& open = *builder.open.back();
+        message += ": <" + open.name + "> of line " + std::to_string(open.line) +
+                   " is closed by another name";
+    }
+    return message;
+}
 
 } // namespace
 
@@ -43,101 +97,78 @@ XmlDocument XmlDocument::from_text(const std::string& label, std::string text,
 XmlDocument::XmlDocument(std::string label, std::string text, const char* root_name,
                          const char* what)
     : path_(std::move(label)), text_(std::move(text)) {
-    const std::unique_ptr<xmlParserCtxt, ParserDeleter> parser(xmlNewParserCtxt());
+    if (text_.size() > INT_MAX) throw InputError(located(path_, 0, "XML text too large"));
+    const std::unique_ptr<XML_ParserStruct, ParserDeleter> parser(XML_ParserCreate(nullptr));
     if (!parser) throw InputError(located(path_, 0, "cannot start the XML parser"));
-    EntityRefusal refusal;
-    parser->_private = &refusal;
-    parser->sax->entityDecl = refuse_entity;
-    // No XML_PARSE_NOENT (no substitution into the tree) and no XML_PARSE_HUGE (libxml2's own
-    // limits on depth, text and amplification stay on).
-    doc_.reset(xmlCtxtReadMemory(parser.get(), text_.data(), static_cast<int>(text_.size()),
-                                 path_.c_str(), nullptr,
-                                 XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
-    if (refusal.line > 0) {
-        doc_.reset();
-        throw InputError(located(path_, refusal.line,
-                                 std::string("entity declarations are not allowed in a ") + what));
+    TreeBuilder builder{parser.get(), &elements_, {}, {}, 0};
+    XML_SetUserData(parser.get(), &builder);
+    XML_SetElementHandler(parser.get(), start_element, end_element);
+    XML_SetCharacterDataHandler(parser.get(), character_data);
+    XML_SetEntityDeclHandler(parser.get(), refuse_entity);
+    const XML_Status status =
+        XML_Parse(parser.get(), text_.data(), static_cast<int>(text_.size()), XML_TRUE);
+    if (!builder.problem.empty()) {
+        const std::string suffix =
+            builder.problem.starts_with("entity") ? std::string(" in a ") + what : "";
+        throw InputError(located(path_, builder.problem_line, builder.problem + suffix));
     }
-    if (!doc_) {
-        const xmlError* error = xmlCtxtGetLastError(parser.get());
-        std::string message = error && error->message ? error->message : "not well-formed XML";
-        while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
-            message.pop_back();
-        throw InputError(located(path_, error ? error->line : 0, "malformed XML: " + message));
+    if (status != XML_STATUS_OK) {
+        throw InputError(located(path_, static_cast<long>(XML_GetCurrentLineNumber(parser.get())),
+                                 "malformed XML: " + malformed_message(builder)));
     }
-    root_ = xmlDocGetRootElement(doc_.get());
-    if (!root_ || name_of(root_) != root_name)
-        fail(root_, std::string("root element must be <") + root_name + ">");
+    if (elements_.front().name != root_name)
+        fail(root(), std::string("root element must be <") + root_name + ">");
 }
 
-std::string XmlDocument::name_of(const xmlNode* node) {
-    return reinterpret_cast<const char*>(node->name);
-}
-long XmlDocument::line_of(const xmlNode* node) {
-    return node ? xmlGetLineNo(node) : 0;
-}
-
-void XmlDocument::fail(const xmlNode* node, const std::string& what) const {
+void XmlDocument::fail(const XmlElement* node, const std::string& what) const {
     throw InputError(located(path_, line_of(node), what));
 }
 
-std::vector<const xmlNode*> XmlDocument::children(const xmlNode* parent) const {
-    std::vector<const xmlNode*> out;
-    for (const xmlNode* n = parent->children; n; n = n->next) {
-        if (n->type == XML_ELEMENT_NODE) out.push_back(n);
-    }
-    return out;
-}
-
-const xmlNode* XmlDocument::optional_child(const xmlNode* parent, const char* name) const {
-    const xmlNode* found = nullptr;
-    for (const xmlNode* n : children(parent)) {
-        if (name_of(n) != name) continue;
+const XmlElement* XmlDocument::optional_child(const XmlElement* parent, const char* name) const {
+    const XmlElement* found = nullptr;
+    for (const XmlElement* n : parent->children) {
+        if (n->name != name) continue;
         if (found) fail(n, std::string("element <") + name + "> appears twice");
         found = n;
     }
     return found;
 }
 
-const xmlNode* XmlDocument::child(const xmlNode* parent, const char* name) const {
-    const xmlNode* found = optional_child(parent, name);
+const XmlElement* XmlDocument::child(const XmlElement* parent, const char* name) const {
+    const XmlElement* found = optional_child(parent, name);
     if (!found)
-        fail(parent, std::string("missing element <") + name + "> in <" + name_of(parent) + ">");
+        fail(parent, std::string("missing element <") + name + "> in <" + parent->name + ">");
     return found;
 }
 
-bool XmlDocument::has_attribute(const xmlNode* node, const char* name) const {
-    return xmlHasProp(node, BAD_CAST name) != nullptr;
+namespace {
+const std::string* find_attribute(const XmlElement* node, const char* name) {
+    for (const auto& [key, value] : node->attributes)
+        if (key == name) return &value;
+    return nullptr;
+}
+} // namespace
+
+bool XmlDocument::has_attribute(const XmlElement* node, const char* name) const {
+    return find_attribute(node, name) != nullptr;
 }
 
-std::string XmlDocument::attribute(const xmlNode* node, const char* name,
+std::string XmlDocument::attribute(const XmlElement* node, const char* name,
                                    const char* fallback) const {
-    xmlChar* value = xmlGetProp(node, BAD_CAST name);
-    if (!value) {
-        if (fallback) return fallback;
-        fail(node, "<" + name_of(node) + ">: missing attribute '" + name + "'");
-    }
-    std::string s(reinterpret_cast<const char*>(value));
-    xmlFree(value);
-    return s;
+    if (const std::string* value = find_attribute(node, name)) return *value;
+    if (!fallback) fail(node, "<" + node->name + ">: missing attribute '" + name + "'");
+    return fallback;
 }
 
-double XmlDocument::number(const xmlNode* node, const char* name) const {
+double XmlDocument::number(const XmlElement* node, const char* name) const {
     const std::string text = attribute(node, name);
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value)) {
-        fail(node, "<" + name_of(node) + ">: attribute '" + name + "' = '" + excerpt(text) +
+        fail(node, "<" + node->name + ">: attribute '" + name + "' = '" + excerpt(text) +
                        "' is not a finite number");
     }
     return value;
-}
-
-std::string XmlDocument::content(const xmlNode* node) const {
-    xmlChar* content = xmlNodeGetContent(node);
-    std::string text = content ? reinterpret_cast<const char*>(content) : "";
-    xmlFree(content);
-    return text;
 }
 
 } // namespace propload

@@ -1,13 +1,21 @@
 #pragma once
-// A parsed XML input file (libxml2) with accessors whose errors name the file, the line and the
+// A parsed XML input file (expat) with accessors whose errors name the file, the line and the
 // element or attribute: shared by the case-file and grid-spec readers.
-#include <libxml/tree.h>
-
-#include <memory>
+#include <deque>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace propload {
+
+// One element: its name, attributes, child elements and the character data directly inside it.
+struct XmlElement {
+    std::string name;
+    long line = 0; // of its start tag
+    std::vector<std::pair<std::string, std::string>> attributes;
+    std::vector<const XmlElement*> children;
+    std::string text;
+};
 
 class XmlDocument {
   public:
@@ -16,33 +24,36 @@ class XmlDocument {
     // XML held in memory (e.g. a case file stored in a table); label stands for the path in
     // messages.
     static XmlDocument from_text(const std::string& label, std::string text, const char* root_name);
+    // Move-only: the elements point at one another.
+    XmlDocument(XmlDocument&&) = default;
+    XmlDocument& operator=(XmlDocument&&) = default;
+    XmlDocument(const XmlDocument&) = delete;
+    XmlDocument& operator=(const XmlDocument&) = delete;
 
     const std::string& path() const { return path_; }
     const std::string& text() const { return text_; }
-    const xmlNode* root() const { return root_; }
+    const XmlElement* root() const { return &elements_.front(); }
 
-    [[noreturn]] void fail(const xmlNode* node, const std::string& what) const;
+    [[noreturn]] void fail(const XmlElement* node, const std::string& what) const;
     // The only child element of that name (error when missing, or repeated).
-    const xmlNode* child(const xmlNode* parent, const char* name) const;
-    const xmlNode* optional_child(const xmlNode* parent, const char* name) const;
-    std::vector<const xmlNode*> children(const xmlNode* parent) const; // all child elements
+    const XmlElement* child(const XmlElement* parent, const char* name) const;
+    const XmlElement* optional_child(const XmlElement* parent, const char* name) const;
+    const std::vector<const XmlElement*>& children(const XmlElement* parent) const {
+        return parent->children;
+    }
     // The attribute's value; fallback when given and absent, else an error.
-    std::string attribute(const xmlNode* node, const char* name,
+    std::string attribute(const XmlElement* node, const char* name,
                           const char* fallback = nullptr) const;
-    bool has_attribute(const xmlNode* node, const char* name) const;
-    double number(const xmlNode* node, const char* name) const; // finite number
-    std::string content(const xmlNode* node) const;
-    static std::string name_of(const xmlNode* node);
-    static long line_of(const xmlNode* node);
+    bool has_attribute(const XmlElement* node, const char* name) const;
+    double number(const XmlElement* node, const char* name) const; // finite number
+    const std::string& content(const XmlElement* node) const { return node->text; }
+    static const std::string& name_of(const XmlElement* node) { return node->name; }
+    static long line_of(const XmlElement* node) { return node ? node->line : 0; }
 
   private:
     XmlDocument(std::string label, std::string text, const char* root_name, const char* what);
-    struct Deleter {
-        void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
-    };
     std::string path_, text_;
-    std::unique_ptr<xmlDoc, Deleter> doc_;
-    const xmlNode* root_ = nullptr;
+    std::deque<XmlElement> elements_; // in document order, the root first; stable addresses
 };
 
 } // namespace propload

@@ -18,10 +18,10 @@ namespace propload {
 
 namespace {
 
-std::vector<double> read_axis(const XmlDocument& doc, const xmlNode* axis,
+std::vector<double> read_axis(const XmlDocument& doc, const XmlElement* axis,
                               const std::string& name) {
     std::vector<double> values;
-    const auto append = [&](const xmlNode* piece, double v) {
+    const auto append = [&](const XmlElement* piece, double v) {
         if (!values.empty() && v == values.back() && XmlDocument::name_of(piece) == "Range") return;
         if (!values.empty() && !(v > values.back())) {
             doc.fail(piece, "axis '" + name + "': values must increase strictly (" +
@@ -33,7 +33,7 @@ std::vector<double> read_axis(const XmlDocument& doc, const xmlNode* axis,
                                 std::to_string(rt::max_axis_points) + " values");
         values.push_back(v);
     };
-    for (const xmlNode* piece : doc.children(axis)) {
+    for (const XmlElement* piece : doc.children(axis)) {
         const std::string kind = XmlDocument::name_of(piece);
         if (kind == "Range") {
             const double start = doc.number(piece, "start"), stop = doc.number(piece, "stop"),
@@ -72,7 +72,7 @@ std::vector<double> read_axis(const XmlDocument& doc, const xmlNode* axis,
     return values;
 }
 
-bool read_bool(const XmlDocument& doc, const xmlNode* node, const char* name, bool fallback) {
+bool read_bool(const XmlDocument& doc, const XmlElement* node, const char* name, bool fallback) {
     const std::string v = doc.attribute(node, name, fallback ? "true" : "false");
     if (v == "true" || v == "1") return true;
     if (v == "false" || v == "0") return false;
@@ -155,7 +155,7 @@ GridSpec read_grid_spec(const std::string& path) {
     spec.xml = doc.text();
     spec.name = doc.attribute(doc.root(), "name", "");
 
-    if (const xmlNode* options = doc.optional_child(doc.root(), "Options")) {
+    if (const XmlElement* options = doc.optional_child(doc.root(), "Options")) {
         if (doc.has_attribute(options, "tolerance"))
             spec.tolerance = doc.number(options, "tolerance");
         if (!(spec.tolerance >= min_tolerance && spec.tolerance < max_tolerance))
@@ -211,7 +211,7 @@ GridSpec read_grid_spec(const std::string& path) {
         {"alpha_deg", &spec.alpha_rad}, {"beta_deg", &spec.beta_rad},
         {"freq", &spec.freq},           {"J_axial", &spec.j_axial},
         {"J_cross", &spec.j_cross}};
-    for (const xmlNode* node : doc.children(doc.root())) {
+    for (const XmlElement* node : doc.children(doc.root())) {
         const std::string kind = XmlDocument::name_of(node);
         if (kind == "Options") continue;
         if (kind != "Axis") doc.fail(node, "unexpected element <" + kind + "> in <TableGrid>");

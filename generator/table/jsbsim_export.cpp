@@ -78,7 +78,7 @@ ExportSource read_source(const std::string& path) {
     s.blade_angle_at_zero_pitch_rad = summary.blade_angle_075R_at_zero_pitch_rad;
     const auto doc =
         XmlDocument::from_text(path + " (attribute case_xml)", summary.case_xml, "Propeller");
-    const xmlNode* geometry = doc.child(doc.root(), "PropGeometry");
+    const XmlElement* geometry = doc.child(doc.root(), "PropGeometry");
     s.diameter_m = 2.0 * doc.number(geometry, "tipRadius");
     s.blade_count = static_cast<int>(doc.number(geometry, "bladeCount"));
     return s;

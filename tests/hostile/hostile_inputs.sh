@@ -32,6 +32,9 @@ PY
     "$propload" eval --case bomb.xml --J 0.5 --pitch-deg 20
   printf '<!DOCTYPE TableGrid [\n<!ENTITY e "0.5">\n]>\n<TableGrid>&e;</TableGrid>\n' >entity.grid.xml
   generate "entity.grid.xml:2: entity declarations are not allowed in a grid file" entity.grid.xml
+  # 100 000 nested elements (a recursive tree would overflow the stack): refused at level 257.
+  /usr/bin/python3 -c "print('<Propeller>' + '<a>' * 100000 + '</a>' * 100000 + '</Propeller>')" >deep.xml
+  expect 2 "deep.xml:1: elements nested deeper than 256" -- "$propload" eval --case deep.xml --J 0.5 --pitch-deg 20
   ;;
 dev_zero)
   # /dev/zero read as every kind of input: refused without reading it to the end.
