@@ -7,6 +7,7 @@
 #include "table_format_v2.hpp"
 #include "wind_frame.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -148,7 +149,8 @@ unsigned unsteady_lookup(const propload_rt_table* t, double J, double pitch, dou
     const double weight[2][2] = {{chain.alpha_theta, chain.alpha_psi},
                                  {chain.beta_theta, chain.beta_psi}};
     double* outputs[2] = {d_alpha, d_beta};
-    double rotated[2][12] = {};
+    for (double* output : outputs)
+        if (output) std::fill_n(output, 12, 0.0);
     unsigned flags = 0;
     propload::rt::CellPosition cell[4];
     bool located = false;
@@ -163,13 +165,14 @@ unsigned unsteady_lookup(const propload_rt_table* t, double J, double pitch, dou
             fill_nan(reference, 12);
         else
             flags |= blend_derivative(*tables[k], cell, reference);
+        double rotated[12];
         for (std::size_t part = 0; part < 2; ++part) // re, then im
-            propload::rt::rotate_from_reference(reference + part, chain.wind, rotated[k] + part, 2);
-    }
-    for (int o = 0; o < 2; ++o) {
-        if (!outputs[o]) continue;
-        for (int c = 0; c < 12; ++c)
-            outputs[o][c] = weight[o][0] * rotated[0][c] + weight[o][1] * rotated[1][c];
+            propload::rt::rotate_from_reference(reference + part, chain.wind, rotated + part, 2);
+        for (int o = 0; o < 2; ++o) {
+            if (!outputs[o]) continue;
+            for (int c = 0; c < 12; ++c)
+                outputs[o][c] += weight[o][k] * rotated[c];
+        }
     }
     return flags;
 }

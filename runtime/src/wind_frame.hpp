@@ -87,12 +87,18 @@ inline AngleChain angle_chain(double J, double alpha, double beta) {
     const double ca = a.cos, sa = a.sin, cb = b.cos, sb = b.sin;
     AngleChain c;
     const double qy = sb, qz = cb * sa, cos_theta = cb * ca;
-    const double sin_theta = std::sqrt(qy * qy + qz * qz);
+    // Without sideslip (the version 1 entry point) the square root and the divisions below
+    // give |qz|, ey = qy and ez = sign(qz) exactly: taken without them.
+    const bool no_sideslip = qy == 0.0;
+    const double sin_theta = no_sideslip ? std::abs(qz) : std::sqrt(qy * qy + qz * qz);
     // What wind_of_angles gives, with the direction of the cross-flow from the angles alone, so
     // that it is defined at J = 0 too.
     c.wind.j_axial = J * cos_theta;
     c.wind.j_cross = std::abs(J) * sin_theta;
-    if (sin_theta > 0.0) {
+    if (no_sideslip) {
+        c.wind.ey = qy;
+        if (sin_theta > 0.0) c.wind.ez = std::copysign(1.0, qz);
+    } else if (sin_theta > 0.0) {
         c.wind.ey = qy / sin_theta;
         c.wind.ez = qz / sin_theta;
     }

@@ -4,6 +4,7 @@
 #include "grid_axis.hpp"
 #include "propload/runtime.h"
 #include "rt_binary.hpp"
+#include "wind_frame.hpp"
 
 #include <boost/test/unit_test.hpp>
 
@@ -369,10 +370,10 @@ rt::TableSet cross_flow_set(double j_axial_end_beta, std::optional<double> zero 
                         for (std::size_t c = 0; c < t.components; ++c) {
                             const std::size_t component = k == 0 ? c : c / 2;
                             const bool odd = component == 1 || component == 4; // CFy, CMy
-                            t.values.push_back(zero && odd == (k != 2)
-                                                   ? *zero
-                                                   : multilinear(static_cast<int>(c % 6), ja, p,
-                                                                 jc, f));
+                            t.values.push_back(
+                                zero && odd == (k != 2)
+                                    ? *zero
+                                    : multilinear(static_cast<int>(c % 6), ja, p, jc, f));
                         }
         set.tables[k] = std::move(t);
     }
@@ -421,6 +422,38 @@ BOOST_AUTO_TEST_CASE(velocity_entry_depends_on_the_velocity_over_n_d_only) {
         BOOST_TEST(std::memcmp(negative, reversed, sizeof negative) == 0);
     }
     propload_rt_close(t);
+}
+
+BOOST_AUTO_TEST_CASE(angle_chain_without_sideslip) {
+    // At beta = 0 (the version 1 entry point, taken without the square root and the divisions)
+    // the cross-flow runs along +-z and theta = |alpha|: d theta/d alpha = d psi/d beta =
+    // sign(alpha), the cross terms vanish; the wind is the one wind_of_angles gives, and a
+    // sideslip of 1e-9 of alpha changes the chain by about that much.
+    for (const double alpha : {-1.3, -0.4, -1e-6, 1e-6, 0.2, 0.9, 2.5}) {
+        for (const double J : {0.0, 0.7, 2.4}) {
+            const auto chain = rt::angle_chain(J, alpha, 0.0);
+            const double sign = alpha > 0.0 ? 1.0 : -1.0;
+            BOOST_TEST(std::abs(chain.alpha_theta - sign) <= 1e-15);
+            BOOST_TEST(std::abs(chain.beta_psi - sign) <= 1e-15);
+            BOOST_TEST(chain.alpha_psi == 0.0);
+            BOOST_TEST(chain.beta_theta == 0.0);
+            BOOST_TEST(chain.wind.ey == 0.0);
+            BOOST_TEST(chain.wind.ez == sign);
+            const auto wind = rt::wind_of_angles(J, alpha, 0.0);
+            BOOST_TEST(std::abs(chain.wind.j_axial - wind.j_axial) <= 1e-15);
+            BOOST_TEST(std::abs(chain.wind.j_cross - wind.j_cross) <= 1e-15);
+            if (J > 0.0) BOOST_TEST(chain.wind.ez == wind.ez);
+            const auto near = rt::angle_chain(J, alpha, 1e-9 * std::abs(alpha));
+            BOOST_TEST(std::abs(near.alpha_theta - chain.alpha_theta) <= 1e-8);
+            BOOST_TEST(std::abs(near.alpha_psi - chain.alpha_psi) <= 1e-8);
+            BOOST_TEST(std::abs(near.beta_theta - chain.beta_theta) <= 1e-8);
+            BOOST_TEST(std::abs(near.beta_psi - chain.beta_psi) <= 1e-8);
+            BOOST_TEST(std::abs(near.wind.ez - chain.wind.ez) <= 1e-8);
+        }
+    }
+    const auto head_on = rt::angle_chain(1.0, 0.0, 0.0); // no cross-flow: the reference frame
+    BOOST_TEST(head_on.wind.ez == 1.0);
+    BOOST_TEST(head_on.wind.j_cross == 0.0);
 }
 
 BOOST_AUTO_TEST_CASE(unsteady_nan_in_keeps_the_range_flags_of_both_derivative_tables) {
