@@ -18,17 +18,19 @@ namespace {
 constexpr std::size_t max_element_depth = 256;
 
 // What the expat callbacks build: the elements in document order and the stack of open ones.
-// The first problem found stops the parse.
+// The first problem found stops the parse; the events expat still reports after it (the end of
+// an empty element refused at its start) are ignored.
 struct TreeBuilder {
     XML_Parser parser = nullptr;
     std::deque<XmlElement>* elements = nullptr;
+    const char* what = nullptr; // the kind of file, for messages
     std::vector<XmlElement*> open;
     std::string problem;
     long problem_line = 0;
 
-    void stop(const std::string& what) {
+    void stop(const std::string& message) {
         if (problem.empty()) {
-            problem = what;
+            problem = message;
             problem_line = static_cast<long>(XML_GetCurrentLineNumber(parser));
         }
         XML_StopParser(parser, XML_FALSE);
@@ -51,12 +53,13 @@ void start_element(void* data, const XML_Char* name, const XML_Char** attributes
 }
 
 void end_element(void* data, const XML_Char*) {
-    static_cast<TreeBuilder*>(data)->open.pop_back();
+    auto* builder = static_cast<TreeBuilder*>(data);
+    if (builder->problem.empty()) builder->open.pop_back();
 }
 
 void character_data(void* data, const XML_Char* text, int length) {
     auto* builder = static_cast<TreeBuilder*>(data);
-    if (!builder->open.empty())
+    if (builder->problem.empty() && !builder->open.empty())
         builder->open.back()->text.append(text, static_cast<std::size_t>(length));
 }
 
@@ -64,7 +67,8 @@ void character_data(void* data, const XML_Char* text, int length) {
 // expand to gigabytes.
 void refuse_entity(void* data, const XML_Char*, int, const XML_Char*, int, const XML_Char*,
                    const XML_Char*, const XML_Char*, const XML_Char*) {
-    static_cast<TreeBuilder*>(data)->stop("entity declarations are not allowed");
+    auto* builder = static_cast<TreeBuilder*>(data);
+    builder->stop(std::string("entity declarations are not allowed in a ") + builder->what);
 }
 
 struct ParserDeleter {
@@ -100,18 +104,15 @@ XmlDocument::XmlDocument(std::string label, std::string text, const char* root_n
     if (text_.size() > INT_MAX) throw InputError(located(path_, 0, "XML text too large"));
     const std::unique_ptr<XML_ParserStruct, ParserDeleter> parser(XML_ParserCreate(nullptr));
     if (!parser) throw InputError(located(path_, 0, "cannot start the XML parser"));
-    TreeBuilder builder{parser.get(), &elements_, {}, {}, 0};
+    TreeBuilder builder{parser.get(), &elements_, what, {}, {}, 0};
     XML_SetUserData(parser.get(), &builder);
     XML_SetElementHandler(parser.get(), start_element, end_element);
     XML_SetCharacterDataHandler(parser.get(), character_data);
     XML_SetEntityDeclHandler(parser.get(), refuse_entity);
     const XML_Status status =
         XML_Parse(parser.get(), text_.data(), static_cast<int>(text_.size()), XML_TRUE);
-    if (!builder.problem.empty()) {
-        const std::string suffix =
-            builder.problem.starts_with("entity") ? std::string(" in a ") + what : "";
-        throw InputError(located(path_, builder.problem_line, builder.problem + suffix));
-    }
+    if (!builder.problem.empty())
+        throw InputError(located(path_, builder.problem_line, builder.problem));
     if (status != XML_STATUS_OK) {
         throw InputError(located(path_, static_cast<long>(XML_GetCurrentLineNumber(parser.get())),
                                  "malformed XML: " + malformed_message(builder)));

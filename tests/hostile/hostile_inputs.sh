@@ -35,6 +35,9 @@ PY
   # 100 000 nested elements (a recursive tree would overflow the stack): refused at level 257.
   /usr/bin/python3 -c "print('<Propeller>' + '<a>' * 100000 + '</a>' * 100000 + '</Propeller>')" >deep.xml
   expect 2 "deep.xml:1: elements nested deeper than 256" -- "$propload" eval --case deep.xml --J 0.5 --pitch-deg 20
+  # An empty element refused at its start: expat still reports its end, which must not close its parent.
+  /usr/bin/python3 -c "print('<Propeller>' + '<a>' * 255 + '<a/>' + '</a>' * 255 + '</Propeller>')" >deep_empty.xml
+  expect 2 "deep_empty.xml:1: elements nested deeper than 256" -- "$propload" eval --case deep_empty.xml --J 0.5 --pitch-deg 20
   ;;
 dev_zero)
   # /dev/zero read as every kind of input: refused without reading it to the end.
