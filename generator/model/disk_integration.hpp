@@ -2,7 +2,7 @@
 // Integration rules for the elemental coefficients over the disk (thesis eqs. 2.40-2.41,
 // 2.70-2.71, sec. 3.2).
 //
-// Over the radius, after the tip substitution of integrate_over_radius, one of
+// Over the radius, after the tip substitution (detail::TipSubstitution), one of
 // - Clenshaw-Curtis with nested doubling (the default): the error of the finer rule is estimated
 //   from the change between levels and the observed rate of convergence;
 // - adaptive Simpson (Algorithm 2), as the thesis does, for reference.
@@ -18,12 +18,13 @@
 // |f_j|_1 the integral of |f_j|, so that the tolerance is relative to each component's own
 // magnitude and a component that is zero by symmetry cannot force endless refinement. The
 // Clenshaw-Curtis path holds every component within tol * S, S the largest component of the disk
-// integral (disk_scale, integrate_over_radius).
+// integral (disk_scale, integrate_over_disk).
 #include "clenshaw_curtis.hpp"
 #include "load_vector.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <type_traits>
@@ -42,9 +43,6 @@ struct IntegrationSettings {
     // > 0: trapezoid with this many points (rounded up to even) at gamma = 2 pi k / N, the same
     // nodes whatever the flow direction (for finite differences across operating points).
     int fixed_azimuth_points = 0;
-    // The pilot pass of integrate_over_radius: each ring's first trapezoid level only (8
-    // azimuths about the cross-flow azimuth), no adaptation.
-    bool first_azimuth_level_only = false;
 };
 
 struct IntegrationReport {
@@ -211,13 +209,15 @@ auto integrate_simpson(F&& f, double a, double b, double tolerance, int fixed_pa
 // Clenshaw-Curtis over [0, 1] of f: double -> Vec, doubling the intervals until the estimated
 // error (DoublingErrorEstimate) of every component is within tolerance * scale (scale <= 0: the
 // current level's disk_scale). Past the last level the interval is handed to adaptive Simpson.
-template <class F>
-auto integrate_clenshaw_curtis(F&& f, double tolerance, IntegrationReport& report,
-                               double scale = 0.0) {
-    using Vec = std::decay_t<decltype(f(0.0))>;
-    std::vector<Vec> values;
-    for (const double t : clenshaw_curtis_rule(0).nodes)
-        values.push_back(f(t));
+// first_level: f at the first rule's nodes, when the caller has them.
+template <class F, class Vec = std::decay_t<std::invoke_result_t<F&, double>>>
+Vec integrate_clenshaw_curtis(F&& f, double tolerance, IntegrationReport& report,
+                              double scale = 0.0, std::vector<Vec> first_level = {}) {
+    std::vector<Vec> values = std::move(first_level);
+    if (values.empty()) {
+        for (const double t : clenshaw_curtis_rule(0).nodes)
+            values.push_back(f(t));
+    }
     const auto weighted = [&](const ClenshawCurtisRule& rule) {
         auto sum = zero_like(values[0]);
         auto l1 = magnitude(sum);
@@ -244,6 +244,96 @@ auto integrate_clenshaw_curtis(F&& f, double tolerance, IntegrationReport& repor
     return integrate_simpson(f, 0.0, 1.0, tolerance, 0, report);
 }
 
+namespace detail {
+
+// One ring's folded trapezoid, kept between passes: integrate_over_disk doubles it when the
+// ring's own error estimate asks for it, and again when the disk's total does. pair(delta) =
+// f(gamma_c + delta) + f(gamma_c - delta), delta in [0, pi] (integrate_ring).
+template <class Pair>
+class RingTrapezoid {
+  public:
+    using Vec = std::decay_t<std::invoke_result_t<Pair&, double>>;
+
+    explicit RingTrapezoid(Pair pair) : pair_(std::move(pair)) {
+        const int n = first_folded_intervals;
+        for (int k = 0; k <= n; ++k)
+            values_.push_back(pair_(pi * k / n));
+        sum_ = 0.5 * (values_[0] + values_[n]);
+        abs_sum_ = 0.5 * (magnitude(values_[0]) + magnitude(values_[n]));
+        for (int k = 1; k < n; ++k) {
+            sum_ += values_[k];
+            add_magnitude(abs_sum_, 1.0, values_[k]);
+        }
+        integral_ = (pi / n) * sum_;
+        coarser_ = integral_;
+    }
+
+    const Vec& integral() const { return integral_; }
+    // The integral one doubling before; the integral itself before the first doubling and once
+    // the ring is handed to adaptive Simpson, whose own control holds its error.
+    const Vec& coarser() const { return coarser_; }
+    int doublings() const { return doublings_; }
+    bool refinable() const { return !final_; }
+    // Of the last doubling (DoublingErrorEstimate); infinite before the first.
+    double error_estimate() const { return estimate_; }
+
+    // Doubles the azimuths. Errors are relative to scale (> 0), else to the ring's integral of
+    // each |f_j| (as Algorithm 2). At max_azimuth_points the ring is final: if its estimate still
+    // exceeds `allowance` it is handed to adaptive Simpson at `tolerance`, which starts from the
+    // trapezoid's nodes (its first two levels: no new solve for its n / 2 panels) and refines only
+    // where the trapezoid did not converge (a section changing solution branch, deep stall).
+    void refine(double allowance, double tolerance, double scale, IntegrationReport& report) {
+        const int n = static_cast<int>(values_.size()) - 1;
+        std::vector<Vec> finer;
+        finer.reserve(2 * n + 1);
+        auto added = zero_like(sum_);
+        auto abs_added = magnitude(added);
+        for (int k = 0; k < n; ++k) {
+            finer.push_back(std::move(values_[k]));
+            finer.push_back(pair_(pi * (k + 0.5) / n));
+            added += finer.back();
+            add_magnitude(abs_added, 1.0, finer.back());
+        }
+        finer.push_back(std::move(values_[n]));
+        values_ = std::move(finer);
+        sum_ += added;
+        abs_sum_ += abs_added;
+        coarser_ = std::move(integral_);
+        integral_ = (pi / (2 * n)) * sum_;
+        ++doublings_;
+        const double change = scale > 0.0 ? relative_change(coarser_, integral_, scale)
+                                          : relative_change(coarser_, integral_,
+                                                            with_floor((pi / (2 * n)) * abs_sum_));
+        estimate_ = error_of_(change);
+        if (4 * n < max_azimuth_points) return;
+        final_ = true;
+        if (estimate_ <= allowance) return;
+        integral_ = simpson_from_nodes(pair_, 0.0, pi, values_, tolerance, true, report);
+        coarser_ = integral_;
+    }
+
+  private:
+    static constexpr double pi = std::numbers::pi;
+    Pair pair_;
+    std::vector<Vec> values_; // at delta = pi k / n
+    Vec sum_, integral_, coarser_;
+    decltype(magnitude(std::declval<Vec>())) abs_sum_;
+    DoublingErrorEstimate error_of_;
+    double estimate_ = std::numeric_limits<double>::infinity();
+    int doublings_ = 0;
+    bool final_ = false;
+};
+
+// The tip substitution x = 1 - (1 - x_hub)(1 - t)^2, t in [0, 1]: the loading falls to zero at
+// the tip like sqrt(1 - x) (F ~ sqrt(f), eq. 2.32), and is smooth in t there.
+struct TipSubstitution {
+    double x_hub;
+    double x(double t) const { return 1.0 - (1.0 - x_hub) * (1.0 - t) * (1.0 - t); }
+    double jacobian(double t) const { return 2.0 * (1.0 - x_hub) * (1.0 - t); }
+};
+
+} // namespace detail
+
 // The integral over one ring, gamma in [0, 2 pi), of a periodic f whose azimuths gamma_c + delta
 // and gamma_c - delta see the same flow, given as the folded integrand
 // pair(delta) = f(gamma_c + delta) + f(gamma_c - delta), delta in [0, pi]:
@@ -255,105 +345,86 @@ template <class Pair>
 auto integrate_ring(Pair&& pair, const IntegrationSettings& settings, IntegrationReport& report,
                     double scale = 0.0) {
     constexpr double pi = std::numbers::pi;
-    const bool fixed = settings.fixed_azimuth_points > 0 || settings.first_azimuth_level_only;
-    if (settings.azimuth_rule == AzimuthRule::adaptive_simpson && !fixed)
-        return integrate_simpson(pair, 0.0, pi, settings.tolerance, 0, report);
-    int n = settings.fixed_azimuth_points > 0 ? (settings.fixed_azimuth_points + 1) / 2
-                                              : detail::first_folded_intervals;
-    using Vec = std::decay_t<decltype(pair(0.0))>;
-    std::vector<Vec> values(n + 1); // at delta = pi k / n
-    for (int k = 0; k <= n; ++k)
-        values[k] = pair(pi * k / n);
-    auto sum = 0.5 * (values[0] + values[n]);
-    auto abs_sum = 0.5 * (magnitude(values[0]) + magnitude(values[n]));
-    for (int k = 1; k < n; ++k) {
-        sum += values[k];
-        add_magnitude(abs_sum, 1.0, values[k]);
+    const double tolerance = settings.tolerance;
+    if (settings.fixed_azimuth_points > 0) {
+        const int n = (settings.fixed_azimuth_points + 1) / 2;
+        auto sum = 0.5 * (pair(0.0) + pair(pi));
+        for (int k = 1; k < n; ++k)
+            sum += pair(pi * k / n);
+        return (pi / n) * sum;
     }
-    if (fixed) return (pi / n) * sum;
-    detail::DoublingErrorEstimate error_of;
-    while (true) {
-        std::vector<Vec> finer(2 * n + 1);
-        auto added = zero_like(sum);
-        auto abs_added = magnitude(added);
-        for (int k = 0; k < n; ++k) {
-            finer[2 * k] = std::move(values[k]);
-            finer[2 * k + 1] = pair(pi * (k + 0.5) / n);
-            added += finer[2 * k + 1];
-            add_magnitude(abs_added, 1.0, finer[2 * k + 1]);
-        }
-        finer[2 * n] = std::move(values[n]);
-        values = std::move(finer);
-        const auto coarse = (pi / n) * sum;
-        sum += added;
-        abs_sum += abs_added;
-        n *= 2;
-        const auto fine = (pi / n) * sum;
-        const double change =
-            scale > 0.0
-                ? detail::relative_change(coarse, fine, scale)
-                : detail::relative_change(coarse, fine, detail::with_floor((pi / n) * abs_sum));
-        if (error_of(change) <= settings.tolerance) return fine;
-        // Adaptive Simpson takes over from the trapezoid's nodes: its n / 2 panels need no new
-        // solve, and it refines only where the trapezoid did not converge.
-        if (2 * n >= detail::max_azimuth_points)
-            return detail::simpson_from_nodes(pair, 0.0, pi, values, settings.tolerance, true,
-                                              report);
-    }
+    if (settings.azimuth_rule == AzimuthRule::adaptive_simpson)
+        return integrate_simpson(pair, 0.0, pi, tolerance, 0, report);
+    detail::RingTrapezoid ring([&pair](double delta) { return pair(delta); });
+    do
+        ring.refine(tolerance, tolerance, scale, report);
+    while (ring.refinable() && ring.error_estimate() > tolerance);
+    return ring.integral();
 }
 
-// The integral over the blade, x = r/R in [x_hub, 1], of the ring integral: ring_integral(x)
-// for a ring that is one section (axial flow), or ring_integral(x, settings, scale), the ring's
-// integral over gamma under those settings with its error held within tolerance * scale
-// (integrate_ring). The loading falls to zero at the tip like sqrt(1 - x) (F ~ sqrt(f), eq.
-// 2.32); with x = 1 - (1 - x_hub)(1 - t)^2 the integrand in t is smooth there, and neither rule
-// needs deep refinement at the tip.
-//
-// Clenshaw-Curtis path: the error of every component is held within tol * S, S the largest
-// component of the integral (disk_scale). For rings over gamma a pilot pass (the first level,
-// with rings of 8 azimuths) measures S first; every ring and the radial rule then get the same
-// absolute allowance, tol * S, so that the rings near the hub, which carry little of the load,
-// are resolved only as far as the total needs.
+// The integral over the blade, x = r/R in [x_hub, 1], of ring_integral(x), for rings that are one
+// section (axial flow), after the tip substitution (detail::TipSubstitution).
 template <class RingIntegral>
 auto integrate_over_radius(RingIntegral&& ring_integral, double x_hub,
                            const IntegrationSettings& settings, IntegrationReport& report) {
-    const auto x_of = [&](double t) { return 1.0 - (1.0 - x_hub) * (1.0 - t) * (1.0 - t); };
-    const auto jacobian = [&](double t) { return 2.0 * (1.0 - x_hub) * (1.0 - t); };
-    constexpr bool one_section_rings = std::is_invocable_v<RingIntegral, double>;
-    const auto ring_at = [&](double x, const IntegrationSettings& ring_settings, double scale) {
-        if constexpr (one_section_rings)
-            return ring_integral(x);
-        else
-            return ring_integral(x, ring_settings, scale);
-    };
-    if (settings.radial_rule != RadialRule::clenshaw_curtis || settings.fixed_radial_panels > 0) {
-        const auto over_t = [&](double t) { return jacobian(t) * ring_at(x_of(t), settings, 0.0); };
+    const detail::TipSubstitution tip{x_hub};
+    const auto over_t = [&](double t) { return tip.jacobian(t) * ring_integral(tip.x(t)); };
+    if (settings.radial_rule != RadialRule::clenshaw_curtis || settings.fixed_radial_panels > 0)
         return integrate_simpson(over_t, 0.0, 1.0, settings.tolerance, settings.fixed_radial_panels,
                                  report);
-    }
-    if constexpr (one_section_rings) {
-        const auto over_t = [&](double t) { return jacobian(t) * ring_at(x_of(t), settings, 0.0); };
-        return integrate_clenshaw_curtis(over_t, settings.tolerance, report);
-    } else {
-        IntegrationSettings pilot_settings = settings;
-        pilot_settings.first_azimuth_level_only = true;
-        const auto& pilot = clenshaw_curtis_rule(0);
-        using Vec = std::decay_t<decltype(ring_at(0.0, settings, 0.0))>;
-        std::optional<Vec> integral;
-        std::optional<decltype(magnitude(std::declval<Vec>()))> magnitudes;
-        for (std::size_t i = 0; i < pilot.nodes.size(); ++i) {
-            const double t = pilot.nodes[i];
-            const auto ring =
-                (pilot.weights[i] * jacobian(t)) * ring_at(x_of(t), pilot_settings, 0.0);
-            integral = integral ? *integral + ring : ring;
-            magnitudes = magnitudes ? *magnitudes + magnitude(ring) : magnitude(ring);
-        }
-        const double scale = detail::disk_scale(*integral, *magnitudes);
-        const auto over_t = [&](double t) {
-            return jacobian(t) * ring_at(x_of(t), settings, scale / (1.0 - x_hub));
+    return integrate_clenshaw_curtis(over_t, settings.tolerance, report);
+}
+
+// The integral over the disk, x = r/R in [x_hub, 1] (tip substitution) and gamma, of the rings
+// ring_pair(x), each a folded integrand pair(delta) whose integral integrate_ring takes.
+//
+// Clenshaw-Curtis path: the error of every component is held within tol * S, S the largest
+// component of the integral (disk_scale). A pilot pass (the first radial rule, with rings of 8
+// azimuths) measures S first; every ring and the radial rule then get the same absolute
+// allowance, tol * S, so that the rings near the hub, which carry little of the load, are
+// resolved only as far as the total needs. The pilot's rings are the first level of the same
+// rings' trapezoids, continued from there.
+template <class RingPair>
+auto integrate_over_disk(RingPair&& ring_pair, double x_hub, const IntegrationSettings& settings,
+                         IntegrationReport& report) {
+    const detail::TipSubstitution tip{x_hub};
+    const double tolerance = settings.tolerance;
+    const auto by_rings = [&](double scale) {
+        return [&, scale](double t) {
+            return tip.jacobian(t) * integrate_ring(ring_pair(tip.x(t)), settings, report, scale);
         };
-        return integrate_clenshaw_curtis(over_t, settings.tolerance, report, scale);
+    };
+    if (settings.radial_rule != RadialRule::clenshaw_curtis || settings.fixed_radial_panels > 0)
+        return integrate_simpson(by_rings(0.0), 0.0, 1.0, tolerance, settings.fixed_radial_panels,
+                                 report);
+    if (settings.azimuth_rule != AzimuthRule::periodic_trapezoid ||
+        settings.fixed_azimuth_points > 0)
+        return integrate_clenshaw_curtis(by_rings(0.0), tolerance, report);
+
+    using Ring = detail::RingTrapezoid<std::decay_t<decltype(ring_pair(0.0))>>;
+    const auto& pilot = clenshaw_curtis_rule(0);
+    std::vector<Ring> pilot_rings;
+    for (const double t : pilot.nodes)
+        pilot_rings.emplace_back(ring_pair(tip.x(t)));
+    auto integral = zero_like(pilot_rings[0].integral());
+    auto magnitudes = magnitude(integral);
+    for (std::size_t i = 0; i < pilot.nodes.size(); ++i) {
+        const double w = pilot.weights[i] * tip.jacobian(pilot.nodes[i]);
+        add_scaled(integral, w, pilot_rings[i].integral());
+        add_magnitude(magnitudes, w, pilot_rings[i].integral());
     }
+    const double scale = detail::disk_scale(integral, magnitudes);
+    const double ring_scale = scale / (1.0 - x_hub);
+    std::vector<typename Ring::Vec> first_level;
+    for (std::size_t i = 0; i < pilot.nodes.size(); ++i) {
+        Ring ring = std::move(pilot_rings[i]); // its nodes freed once it is done
+        do
+            ring.refine(tolerance, tolerance, ring_scale, report);
+        while (ring.refinable() && ring.error_estimate() > tolerance);
+        first_level.push_back(tip.jacobian(pilot.nodes[i]) * ring.integral());
+    }
+    return integrate_clenshaw_curtis(by_rings(ring_scale), tolerance, report, scale,
+                                     std::move(first_level));
 }
 
 } // namespace propload

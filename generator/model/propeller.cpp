@@ -107,29 +107,25 @@ SteadyResult Propeller::steady(const OperatingPoint& op, const SteadyOptions& op
         result.coefficients = integrate_over_radius(ring, x_hub, options.integration, report);
     } else {
         const Azimuth cross_flow = Azimuth::of(inflow_field.cross_flow_azimuth());
-        const auto ring_integral = [&](double x, const IntegrationSettings& ring_settings,
-                                       double scale) {
-            const auto g = section_geometry(x, op.pitch_rad);
-            const auto airfoil = airfoil_at(x);
-            // A fixed rule keeps its nodes at gamma = 2 pi k / N whatever the flow direction (so
-            // that finite differences across operating points see the same nodes), and then
-            // the two azimuths of a pair need a solve each.
-            const bool fixed_nodes = ring_settings.fixed_azimuth_points > 0;
-            const Azimuth anchor = fixed_nodes ? Azimuth::zero() : cross_flow;
-            const auto pair = [&](double delta) {
-                const Azimuth offset = Azimuth::of(delta);
-                const Azimuth plus = Azimuth::sum(anchor, offset);
-                if (delta == 0.0 || delta == pi) // the pair is one azimuth, counted twice
-                    return 2.0 * loads_at(g, airfoil, {plus});
-                const Azimuth minus = Azimuth::sum(anchor, offset.mirrored());
-                if (fixed_nodes)
-                    return loads_at(g, airfoil, {plus}) + loads_at(g, airfoil, {minus});
-                return loads_at(g, airfoil, {plus, minus});
-            };
-            return integrate_ring(pair, ring_settings, report, scale);
+        // A fixed rule keeps its nodes at gamma = 2 pi k / N whatever the flow direction (so that
+        // finite differences across operating points see the same nodes), and then the two
+        // azimuths of a pair need a solve each.
+        const bool fixed_nodes = options.integration.fixed_azimuth_points > 0;
+        const Azimuth anchor = fixed_nodes ? Azimuth::zero() : cross_flow;
+        const auto ring_pair = [&](double x) {
+            return
+                [&, g = section_geometry(x, op.pitch_rad), airfoil = airfoil_at(x)](double delta) {
+                    const Azimuth offset = Azimuth::of(delta);
+                    const Azimuth plus = Azimuth::sum(anchor, offset);
+                    if (delta == 0.0 || delta == pi) // the pair is one azimuth, counted twice
+                        return 2.0 * loads_at(g, airfoil, {plus});
+                    const Azimuth minus = Azimuth::sum(anchor, offset.mirrored());
+                    if (fixed_nodes)
+                        return loads_at(g, airfoil, {plus}) + loads_at(g, airfoil, {minus});
+                    return loads_at(g, airfoil, {plus, minus});
+                };
         };
-        result.coefficients =
-            integrate_over_radius(ring_integral, x_hub, options.integration, report);
+        result.coefficients = integrate_over_disk(ring_pair, x_hub, options.integration, report);
     }
     result.integration_converged = report.converged;
 

@@ -197,18 +197,17 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
         result.counts.add(solution.status);
         return solution;
     };
-    const auto ring_integral = [&](double x, const IntegrationSettings& ring_settings,
-                                   double scale) {
+    // A fixed rule keeps its nodes at gamma = 2 pi k / N (Propeller::steady does the same).
+    const bool fixed_nodes = options.integration.fixed_azimuth_points > 0;
+    const Azimuth anchor = fixed_nodes ? Azimuth::zero() : cross_flow;
+    const auto ring_pair = [&](double x) {
         const auto g = propeller.section_geometry(x, op.pitch_rad);
         const auto airfoil = propeller.airfoil_at(x);
         // In axial flow every azimuth has the same steady solution: solve and linearise it once
         // per ring.
         std::optional<std::vector<FrequencyResponse>> shared;
         if (axisymmetric) shared = linearise(g, solve(g, airfoil, Azimuth::zero()));
-        // A fixed rule keeps its nodes at gamma = 2 pi k / N (Propeller::steady does the same).
-        const bool fixed_nodes = ring_settings.fixed_azimuth_points > 0;
-        const Azimuth anchor = fixed_nodes ? Azimuth::zero() : cross_flow;
-        const auto pair = [&](double delta) {
+        return [&, x, g, airfoil, shared = std::move(shared)](double delta) {
             const Azimuth offset = Azimuth::of(delta);
             const Azimuth plus = Azimuth::sum(anchor, offset);
             const Azimuth minus = Azimuth::sum(anchor, offset.mirrored());
@@ -222,9 +221,8 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
                        derivatives_at(x, linearise(g, solve(g, airfoil, minus)), {minus});
             return derivatives_at(x, at_plus, {plus, minus});
         };
-        return integrate_ring(pair, ring_settings, report, scale);
     };
-    const auto total = integrate_over_radius(ring_integral, x_hub, options.integration, report);
+    const auto total = integrate_over_disk(ring_pair, x_hub, options.integration, report);
     result.integration_converged = report.converged;
     std::vector<UnsteadyResult> results(na, result);
     for (std::size_t a = 0; a < na; ++a) {
