@@ -29,6 +29,7 @@ add_library(propload_model STATIC
   model/clenshaw_curtis.cpp
   model/theodorsen.cpp
   model/section_equations.cpp
+  model/tip_loss.cpp
   model/section_solver.cpp
   model/propeller.cpp
   model/best_pitch.cpp

@@ -5,24 +5,6 @@
 
 namespace propload {
 
-TipLoss prandtl_tip_loss(double exponent_scale, double phi) {
-    return prandtl_tip_loss(exponent_scale, std::sin(phi), std::cos(phi));
-}
-
-TipLoss prandtl_tip_loss(double exponent_scale, double sin_phi, double cos_phi) {
-    const double abs_sin = std::abs(sin_phi);
-    if (exponent_scale <= 0.0) return {0.0, 0.0}; // at the tip the loading vanishes
-    // f beyond ~700 underflows exp(-f): F is 1 to machine precision and flat.
-    if (abs_sin * 700.0 <= exponent_scale) return {1.0, 0.0};
-    const double f = exponent_scale / abs_sin; // eq. 2.33
-    const double g = std::exp(-f);
-    const double factor = 2.0 / std::numbers::pi * std::acos(g); // eq. 2.32
-    // dF/dphi = (2/pi) g df/dphi / sqrt(1 - g^2), df/dphi = -f cos(phi) / sin(phi)
-    const double slope =
-        -2.0 / std::numbers::pi * g * f * cos_phi / (sin_phi * std::sqrt(1.0 - g * g));
-    return {factor, slope};
-}
-
 namespace {
 
 // ct, cq, the momentum sign and the residuals of eq with lambda_a, lambda_r, u, w, lambda_p^2,

@@ -14,6 +14,7 @@
 // |u| is used everywhere (momentum terms, loads, derivatives), so the momentum thrust keeps its
 // sign when the flow through the disk reverses (reading note 3).
 #include "airfoil_set.hpp"
+#include "tip_loss.hpp"
 
 #include <array>
 
@@ -31,17 +32,6 @@ struct SectionInflow {
     double axial;      // lambda_x, eq. 2.45
     double tangential; // lambda_t, eq. 2.46
 };
-
-// Prandtl's tip-loss factor F = 2/pi arccos(exp(-f)), f = Nb (R - r) / (2 r |sin phi|)
-// (eqs. 2.32-2.33 with |sin phi|, reading note 1), and dF/dphi.
-struct TipLoss {
-    double factor;
-    double slope; // dF/dphi = -(2/pi) e^-f f cos(phi) / (sin(phi) sqrt(1 - e^-2f)); appendix A
-                  // prints it with the opposite sign (reading note 4)
-};
-TipLoss prandtl_tip_loss(double exponent_scale, double phi);
-// The same from sin(phi) and cos(phi), for callers that have them.
-TipLoss prandtl_tip_loss(double exponent_scale, double sin_phi, double cos_phi);
 
 struct SectionEquations {
     double lambda_a, lambda_r;

@@ -57,20 +57,3 @@ BOOST_FIXTURE_TEST_CASE(jacobian_matches_finite_differences, Fixture) {
     check_partials(propeller, 0.97, 35.0 * test::deg, {0.08, 0.02, 0.4, 0.95}); // strong tip loss
     check_partials(propeller, 0.3, 55.0 * test::deg, {0.1, 0.05, 0.1, 0.3});    // stalled section
 }
-
-BOOST_AUTO_TEST_CASE(tip_loss_limits_and_slope) {
-    // F = 0 at the tip, F -> 1 far inboard, and dF/dphi against a finite difference.
-    BOOST_TEST(prandtl_tip_loss(0.0, 0.3).factor == 0.0);
-    BOOST_TEST(prandtl_tip_loss(50.0, 0.3).factor == 1.0, boost::test_tools::tolerance(1e-12));
-    for (const double phi : {0.05, 0.3, 1.2, -0.4, 2.5}) {
-        const double K = 0.4, h = 1e-7;
-        const double fd =
-            (prandtl_tip_loss(K, phi + h).factor - prandtl_tip_loss(K, phi - h).factor) / (2.0 * h);
-        BOOST_TEST(prandtl_tip_loss(K, phi).slope == fd, boost::test_tools::tolerance(1e-6));
-        // Glauert's closed form: F = (2/pi) arccos(exp(-K/|sin phi|)).
-        BOOST_TEST(prandtl_tip_loss(K, phi).factor ==
-                       2.0 / 3.14159265358979323846 *
-                           std::acos(std::exp(-K / std::abs(std::sin(phi)))),
-                   boost::test_tools::tolerance(1e-14));
-    }
-}
