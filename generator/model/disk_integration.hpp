@@ -259,11 +259,8 @@ class RingTrapezoid {
         for (int k = 0; k <= n; ++k)
             values_.push_back(pair_(pi * k / n));
         sum_ = 0.5 * (values_[0] + values_[n]);
-        abs_sum_ = 0.5 * (magnitude(values_[0]) + magnitude(values_[n]));
-        for (int k = 1; k < n; ++k) {
+        for (int k = 1; k < n; ++k)
             sum_ += values_[k];
-            add_magnitude(abs_sum_, 1.0, values_[k]);
-        }
         integral_ = (pi / n) * sum_;
         coarser_ = integral_;
     }
@@ -286,24 +283,19 @@ class RingTrapezoid {
         const int n = static_cast<int>(values_.size()) - 1;
         std::vector<Vec> finer;
         finer.reserve(2 * n + 1);
-        auto added = zero_like(sum_);
-        auto abs_added = magnitude(added);
         for (int k = 0; k < n; ++k) {
             finer.push_back(std::move(values_[k]));
             finer.push_back(pair_(pi * (k + 0.5) / n));
-            added += finer.back();
-            add_magnitude(abs_added, 1.0, finer.back());
+            sum_ += finer.back();
         }
         finer.push_back(std::move(values_[n]));
         values_ = std::move(finer);
-        sum_ += added;
-        abs_sum_ += abs_added;
         coarser_ = std::move(integral_);
         integral_ = (pi / (2 * n)) * sum_;
         ++doublings_;
-        const double change = scale > 0.0 ? relative_change(coarser_, integral_, scale)
-                                          : relative_change(coarser_, integral_,
-                                                            with_floor((pi / (2 * n)) * abs_sum_));
+        const double change = scale > 0.0
+                                  ? relative_change(coarser_, integral_, scale)
+                                  : relative_change(coarser_, integral_, with_floor(magnitudes()));
         estimate_ = error_of_(change);
         if (4 * n < max_azimuth_points) return;
         final_ = true;
@@ -314,10 +306,20 @@ class RingTrapezoid {
 
   private:
     static constexpr double pi = std::numbers::pi;
+
+    // The trapezoid of each |f_j| (the magnitudes Algorithm 2 measures errors against): only
+    // without a scale, so the default path spends no square root of a complex component on it.
+    auto magnitudes() const {
+        const std::size_t n = values_.size() - 1;
+        auto sum = 0.5 * (magnitude(values_[0]) + magnitude(values_[n]));
+        for (std::size_t k = 1; k < n; ++k)
+            add_magnitude(sum, 1.0, values_[k]);
+        return (pi / static_cast<double>(n)) * sum;
+    }
+
     Pair pair_;
     std::vector<Vec> values_; // at delta = pi k / n
     Vec sum_, integral_, coarser_;
-    decltype(magnitude(std::declval<Vec>())) abs_sum_;
     DoublingErrorEstimate error_of_;
     double estimate_ = std::numeric_limits<double>::infinity();
     int doublings_ = 0;

@@ -126,7 +126,10 @@ class SectionLinearisation {
         // eq. 2.79 with freq = f/n
         const Complex f = oscillating_normal_force_factor(freq * reduced_frequency_per_freq_);
         const Complex f_squared = f * f;
-        const Complex inverse_det = 1.0 / determinant_.at(f, f_squared);
+        // 1 / det as conj(det) / |det|^2: det is bounded and non-zero at a solved section, so
+        // the scaling and the infinity tests of the library's complex division are not needed.
+        const Complex det = determinant_.at(f, f_squared);
+        const Complex inverse_det = std::conj(det) / std::norm(det);
         return {true, thrust_[0].at(f, f_squared) * inverse_det,
                 thrust_[1].at(f, f_squared) * inverse_det,
                 torque_[0].at(f, f_squared) * inverse_det,
