@@ -47,9 +47,12 @@ std::complex<double> theodorsen_from_hankel(double k) {
 }
 
 std::complex<double> theodorsen(double k) {
+    return theodorsen(k, std::log(k));
+}
+
+std::complex<double> theodorsen(double k, double t) {
     if (!(k >= table_low && k <= table_high)) return theodorsen_from_hankel(k);
     static const TheodorsenTable table; // built once, on first use (thread-safe)
-    const double t = std::log(k);
     if (!(t > table.real.front_x() && t < table.real.back_x()))
         return {table.real(t), table.imag(t)};
     const std::size_t cell = table.real.cell(t); // the real and imaginary parts share their knots

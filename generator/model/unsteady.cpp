@@ -86,6 +86,7 @@ class SectionLinearisation {
         : loaded_(eq.lambda_p_sq > 0.0 && eq.tip_loss.factor != 0.0) {
         if (!loaded_) return;
         reduced_frequency_per_freq_ = g.chord_over_tip / (2.0 * std::sqrt(eq.lambda_p_sq));
+        log_reduced_frequency_per_freq_ = std::log(reduced_frequency_per_freq_);
         const auto partials = affine_residual_partials(eq, g);
         const auto& a = partials.base;       // d(0)
         const auto& b = partials.per_factor; // d(1) - d(0)
@@ -121,10 +122,12 @@ class SectionLinearisation {
         }
     }
 
-    FrequencyResponse at(double freq) const {
+    // At freq = f/n, with ln(freq) given.
+    FrequencyResponse at(double freq, double log_freq) const {
         if (!loaded_) return {false, {}, {}, {}, {}};
         // eq. 2.79 with freq = f/n
-        const Complex f = oscillating_normal_force_factor(freq * reduced_frequency_per_freq_);
+        const Complex f = oscillating_normal_force_factor(
+            freq * reduced_frequency_per_freq_, log_freq + log_reduced_frequency_per_freq_);
         const Complex f_squared = f * f;
         // 1 / det as conj(det) / |det|^2: det is bounded and non-zero at a solved section, so
         // the scaling and the infinity tests of the library's complex division are not needed.
@@ -138,7 +141,7 @@ class SectionLinearisation {
 
   private:
     bool loaded_;
-    double reduced_frequency_per_freq_ = 0.0;
+    double reduced_frequency_per_freq_ = 0.0, log_reduced_frequency_per_freq_ = 0.0;
     Quadratic determinant_;
     // Numerators of dCT and dCQ over det, per unit d lambda_x ([0]) and d lambda_t ([1]).
     std::array<Quadratic, 2> thrust_{}, torque_{};
@@ -164,12 +167,15 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
 
     const InflowField inflow_field(op);
     const Azimuth cross_flow = Azimuth::of(inflow_field.cross_flow_azimuth());
+    std::vector<double> log_frequencies;
+    for (const double freq : frequencies)
+        log_frequencies.push_back(std::log(freq)); // -inf at 0, where C(0) = 1 needs no log
     const auto linearise = [&](const SectionGeometry& g, const SectionSolution& solution) {
         const SectionLinearisation section(g, solution.equations);
         std::vector<FrequencyResponse> per_frequency;
         per_frequency.reserve(nf);
-        for (const double freq : frequencies)
-            per_frequency.push_back(section.at(freq));
+        for (std::size_t f = 0; f < nf; ++f)
+            per_frequency.push_back(section.at(frequencies[f], log_frequencies[f]));
         return per_frequency;
     };
     // The derivatives of one section at the azimuths that share its steady solution (one, the
