@@ -52,6 +52,13 @@ inline unsigned cross_flow_steady(const propload_rt_table* t, const LookupTable&
                                   unsigned* hints, double pitch,
                                   const propload::rt::WindDirection& wind, double coeff[6]) {
     const double x[3] = {wind.j_axial, pitch, wind.j_cross};
+    if (table.stores_mirror_plane_components) { // the common case: four values per corner
+        double stored[4];
+        const unsigned flags =
+            propload::rt::interpolate_stored<3, 4>(table, x, stored, t->extrapolate, hints);
+        propload::rt::rotate_mirror_plane_from_reference(stored, wind, coeff);
+        return flags;
+    }
     double reference[6];
     const unsigned flags =
         propload::rt::interpolate<3, 6>(table, x, reference, t->extrapolate, hints);

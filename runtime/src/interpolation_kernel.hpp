@@ -123,9 +123,10 @@ inline unsigned locate_cell(const LookupTable& t, const double* x, bool extrapol
 inline constexpr unsigned nan_flags =
     PROPLOAD_RT_NAN(0) | PROPLOAD_RT_NAN(1) | PROPLOAD_RT_NAN(2) | PROPLOAD_RT_NAN(3);
 
-template <std::size_t D, std::size_t C>
-inline unsigned interpolate(const LookupTable& t, const double* x, double* out, bool extrapolate,
-                            unsigned* hints) {
+// The cell of x located, then blend(p, out) into its C outputs (NaN where x has a NaN).
+template <std::size_t D, std::size_t C, class Blend>
+inline unsigned locate_and_blend(const LookupTable& t, const double* x, double* out,
+                                 bool extrapolate, unsigned* hints, Blend blend) {
     CellPosition p[D];
     const unsigned flags = locate_cell<D>(t, x, extrapolate, hints, p);
     if (flags & nan_flags) {
@@ -133,7 +134,25 @@ inline unsigned interpolate(const LookupTable& t, const double* x, double* out, 
             out[c] = std::numeric_limits<double>::quiet_NaN();
         return flags;
     }
-    return flags | blend_components<D, C>(t, p, out);
+    return flags | blend(p, out);
+}
+
+// All C components of t at x.
+template <std::size_t D, std::size_t C>
+inline unsigned interpolate(const LookupTable& t, const double* x, double* out, bool extrapolate,
+                            unsigned* hints) {
+    return locate_and_blend<D, C>(
+        t, x, out, extrapolate, hints,
+        [&t](const CellPosition* p, double* o) { return blend_components<D, C>(t, p, o); });
+}
+
+// The S stored components of t at x, in their stored order (precondition: t stores S).
+template <std::size_t D, std::size_t S>
+inline unsigned interpolate_stored(const LookupTable& t, const double* x, double* stored,
+                                   bool extrapolate, unsigned* hints) {
+    return locate_and_blend<D, S>(
+        t, x, stored, extrapolate, hints,
+        [&t](const CellPosition* p, double* o) { return blend_cell<D, S>(t, p, o); });
 }
 
 } // namespace propload::rt

@@ -43,6 +43,9 @@ void LookupTable::prepare() {
         }
         stored_components = kept;
     }
+    stores_mirror_plane_components = components == 6 && stored_components == 4 &&
+                                     stored_component[0] == 0 && stored_component[1] == 2 &&
+                                     stored_component[2] == 3 && stored_component[3] == 5;
     clean_cells.assign(points, 0);
     std::size_t size[axis_count] = {}, stride[axis_count] = {};
     std::size_t s = 1;

@@ -30,6 +30,10 @@ struct LookupTable {
     std::vector<double> values;
     std::size_t stored_components = 0; // 0: all (until prepare)
     std::array<std::uint8_t, max_components> stored_component{};
+    // Six components of which CFx CFz CMx CMz are stored (CFy = CMy = +0.0 throughout): a steady
+    // table in the mirror-symmetric reference frame of format 2, whose lookup turns the four
+    // straight into the wind's frame (wind_frame.hpp). Set by prepare().
+    bool stores_mirror_plane_components = false;
     std::vector<std::uint8_t> status; // [n0][n1][n2]([n3])
     // 1 where every corner of the cell whose lowest corner is the point converged; filled by
     // prepare() once values and status are final (the loaders call it). Empty: each lookup

@@ -71,6 +71,19 @@ inline void rotate_from_reference(const double* reference, const WindDirection& 
     }
 }
 
+// The same for a reference whose CFy and CMy are zero (a steady table of format 2, which stores
+// CFx CFz CMx CMz: LookupTable::stores_mirror_plane_components): the rotation of (0, rz) is
+// (rz ey, rz ez).
+inline void rotate_mirror_plane_from_reference(const double* stored, const WindDirection& d,
+                                               double* out) {
+    out[0] = stored[0];
+    out[1] = stored[1] * d.ey;
+    out[2] = stored[1] * d.ez;
+    out[3] = stored[2];
+    out[4] = stored[3] * d.ey;
+    out[5] = stored[3] * d.ez;
+}
+
 // The chain rule from the reference derivatives to those with respect to alpha and beta: the
 // relative wind's unit vector q = (-cos(b) cos(a), sin(b), cos(b) sin(a)) moves, per radian of
 // alpha or beta, along dq/da = (cos(b) sin(a), 0, cos(b) cos(a)) and dq/db = (sin(b) cos(a),

@@ -13,6 +13,7 @@
 #include "table/grid_spec.hpp"
 #include "table_file.hpp"
 #include "test_support.hpp"
+#include "wind_frame.hpp"
 
 #include <boost/test/unit_test.hpp>
 
@@ -321,7 +322,46 @@ BOOST_AUTO_TEST_CASE(mirror_symmetric_components_are_exact_zeros_without_phase_l
     BOOST_REQUIRE_EQUAL(rt::load_table_file(generated(grid, "phase_lag.h5"), lagged), "");
     const auto& steady = *lagged.get(rt::TableKind::steady);
     BOOST_TEST(steady.stored_components == 6u);
+    BOOST_TEST(!steady.stores_mirror_plane_components);
+    BOOST_TEST(set.get(rt::TableKind::steady)->stores_mirror_plane_components);
     BOOST_TEST(std::abs(steady.value(3, 1)) > 1e-6); // CFy at J_axial 0.8, J_cross 0.8
+}
+
+BOOST_AUTO_TEST_CASE(velocity_lookup_turns_the_four_stored_components_as_the_general_rotation) {
+    // The steady table stores CFx CFz CMx CMz, and the velocity lookup turns those four straight
+    // into the wind's frame. Against the general path at random points of the table, every
+    // direction of the cross-flow: all six components from LookupTable::evaluate (CFy and CMy
+    // as zeros), turned by rotate_from_reference. Equal bit for bit but the sign of a zero.
+    rt::TableSet set;
+    BOOST_REQUIRE_EQUAL(rt::load_table_file(small_table(), set), "");
+    const auto& steady = *set.get(rt::TableKind::steady);
+    BOOST_REQUIRE(steady.stores_mirror_plane_components);
+    propload_rt_table* t = nullptr;
+    char err[512];
+    BOOST_REQUIRE_MESSAGE(propload_rt_open(small_table().c_str(), &t, err, sizeof err) == 0, err);
+    std::mt19937_64 rng(5);
+    const auto within = [&](const rt::GridAxis& axis) {
+        const auto& b = axis.breakpoints();
+        return std::uniform_real_distribution<double>(b.front(), b.back())(rng);
+    };
+    std::uniform_real_distribution<double> turn(-M_PI, M_PI);
+    constexpr double n = 25.0, diameter = 2.0;
+    for (int k = 0; k < 500; ++k) {
+        const double j_axial = within(steady.axes[0]), pitch = within(steady.axes[1]);
+        const double j_cross = within(steady.axes[2]), psi = turn(rng);
+        const double u = n * diameter * j_axial, v = n * diameter * j_cross * std::cos(psi),
+                     w = n * diameter * j_cross * std::sin(psi);
+        double fused[6];
+        const unsigned flags = propload_rt_steady_velocity(t, pitch, u, v, w, n, diameter, fused);
+        const auto wind = rt::wind_of_velocity(u, v, w, 1.0 / (n * diameter));
+        const double x[3] = {wind.j_axial, pitch, wind.j_cross};
+        double reference[6], general[6];
+        BOOST_TEST(steady.evaluate(x, reference, false, nullptr) == flags);
+        rt::rotate_from_reference(reference, wind, general);
+        for (int c = 0; c < 6; ++c)
+            BOOST_TEST(fused[c] == general[c], "component " << c << " point " << k);
+    }
+    propload_rt_close(t);
 }
 
 BOOST_AUTO_TEST_CASE(grid_specs_of_two_versions_do_not_mix) {
