@@ -44,8 +44,8 @@ BOOST_AUTO_TEST_CASE(tip_loss_limits_and_slope) {
 }
 
 BOOST_AUTO_TEST_CASE(tip_loss_to_round_off_over_the_whole_range) {
-    // f from 1e-12 to 699 (from 700 on F is 1 and flat), on both sides of the two rules' boundary f
-    // = 1, at phi of every quadrant; f = K / |sin phi| with K chosen to give it.
+    // f from 1e-12 to 699 (from 700 on F is 1 and flat), across the boundary of the two rules at
+    // f = 1, at phi of every quadrant; f = K / |sin phi| with K chosen to give it.
     double worst_factor = 0.0, worst_slope = 0.0, previous_factor = 0.0;
     constexpr int count = 20000;
     for (int k = 0; k <= count; ++k) {
