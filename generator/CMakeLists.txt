@@ -30,6 +30,7 @@ add_library(propload_model STATIC
   model/theodorsen.cpp
   model/section_equations.cpp
   model/tip_loss.cpp
+  model/azimuth.cpp
   model/section_solver.cpp
   model/propeller.cpp
   model/best_pitch.cpp

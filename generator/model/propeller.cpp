@@ -115,7 +115,7 @@ SteadyResult Propeller::steady(const OperatingPoint& op, const SteadyOptions& op
         const auto ring_pair = [&](double x) {
             return
                 [&, g = section_geometry(x, op.pitch_rad), airfoil = airfoil_at(x)](double delta) {
-                    const Azimuth offset = Azimuth::of(delta);
+                    const Azimuth offset = Azimuth::of_ring_node(delta);
                     const Azimuth plus = Azimuth::sum(anchor, offset);
                     if (delta == 0.0 || delta == pi) // the pair is one azimuth, counted twice
                         return 2.0 * loads_at(g, airfoil, {plus});

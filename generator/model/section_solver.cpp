@@ -147,12 +147,12 @@ struct Root {
 // Newton's method on R(phi) inside a bracket, safeguarded: a step that would leave the bracket is
 // replaced by bisection (as in Numerical Recipes' rtsafe), so the root is found whatever the
 // shape of R; the bracket shrinks around it at every step. Every iterate lies in the bracket, a
-// scan step wide: its sine and cosine follow from those of the bracket's lower end (rotated).
-Root refine_root(const PhiResidual& residual, Bracket b) {
+// scan step wide: its sine and cosine follow from those of the bracket's lower end, at_lo
+// (rotated).
+Root refine_root(const PhiResidual& residual, Bracket b, SinCos at_lo) {
     const double anchor = b.lo;
-    const SinCos at_anchor{std::sin(anchor), std::cos(anchor)};
     const auto residual_at = [&](double phi) {
-        const SinCos sc = rotated(at_anchor, phi - anchor);
+        const SinCos sc = rotated(at_lo, phi - anchor);
         return residual(phi, sc.sin, sc.cos);
     };
     if (b.residual_lo == 0.0) return {residual_at(b.lo), true};
@@ -201,9 +201,8 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             SectionStatus::no_flow};
     }
     const double phi0 = std::atan2(inflow.axial, inflow.tangential);
-    // sin and cos at the scan points, stepped by rotation through +-scan_step (the residual's
-    // sign is all the scan needs; a root is refined from sin and cos of its bracket's lower end
-    // evaluated afresh)
+    // sin and cos at the scan points, stepped by rotation through +-scan_step (also those of a
+    // bracket's lower end, from which the root's refinement rotates its own)
     const double step_sin = std::sin(scan_step), step_cos = std::cos(scan_step);
     double sin_at[2] = {residual.sin_phi0(), residual.sin_phi0()};
     double cos_at[2] = {residual.cos_phi0(), residual.cos_phi0()};
@@ -237,7 +236,8 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             if (b_is_sign)
                 rb = residual.residual_only(sin_at[side], cos_at[side], residual.lift_drag_at(b));
             const Root root =
-                refine_root(residual, a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra});
+                a < b ? refine_root(residual, {a, b, ra, rb}, {s, c})
+                      : refine_root(residual, {b, a, rb, ra}, {sin_at[side], cos_at[side]});
             if (!residual.valid(root.at_root)) continue;
             const double phi = root.at_root.state.phi;
             if (!found || std::abs(phi - phi0) < std::abs(found->at_root.state.phi - phi0))
@@ -263,8 +263,7 @@ int count_section_solutions(const SectionGeometry& geometry, const AirfoilSet::A
         const double b = -pi + k * scan_step;
         const double rb = residual(b).residual;
         if (sign_change(ra, rb) && rb != 0.0) {
-            const auto root =
-                refine_root(residual, a < b ? Bracket{a, b, ra, rb} : Bracket{b, a, rb, ra});
+            const auto root = refine_root(residual, {a, b, ra, rb}, {std::sin(a), std::cos(a)});
             if (residual.valid(root.at_root)) ++count;
         }
         a = b;

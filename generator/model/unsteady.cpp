@@ -6,9 +6,9 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <initializer_list>
 #include <numbers>
-#include <optional>
 
 namespace propload {
 
@@ -170,13 +170,15 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
     std::vector<double> log_frequencies;
     for (const double freq : frequencies)
         log_frequencies.push_back(std::log(freq)); // -inf at 0, where C(0) = 1 needs no log
-    const auto linearise = [&](const SectionGeometry& g, const SectionSolution& solution) {
+    // The section's response at every frequency, into per_frequency (its capacity kept, so that
+    // a ring's sections allocate once).
+    const auto linearise = [&](const SectionGeometry& g, const SectionSolution& solution,
+                               std::vector<FrequencyResponse>& per_frequency) {
         const SectionLinearisation section(g, solution.equations);
-        std::vector<FrequencyResponse> per_frequency;
-        per_frequency.reserve(nf);
+        per_frequency.clear();
         for (std::size_t f = 0; f < nf; ++f)
             per_frequency.push_back(section.at(frequencies[f], log_frequencies[f]));
-        return per_frequency;
+        return std::cref(per_frequency);
     };
     // The derivatives of one section at the azimuths that share its steady solution (one, the
     // pair gamma_c +- delta, or in axial flow every azimuth), summed.
@@ -214,21 +216,21 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
         const auto airfoil = propeller.airfoil_at(x);
         // In axial flow every azimuth has the same steady solution: solve and linearise it once
         // per ring.
-        std::optional<std::vector<FrequencyResponse>> shared;
-        if (axisymmetric) shared = linearise(g, solve(g, airfoil, Azimuth::zero()));
-        return [&, x, g, airfoil, shared = std::move(shared)](double delta) {
-            const Azimuth offset = Azimuth::of(delta);
+        std::vector<FrequencyResponse> shared, at_plus, at_minus;
+        if (axisymmetric) linearise(g, solve(g, airfoil, Azimuth::zero()), shared);
+        return [&, x, g, airfoil, shared = std::move(shared), at_plus = std::move(at_plus),
+                at_minus = std::move(at_minus)](double delta) mutable {
+            const Azimuth offset = Azimuth::of_ring_node(delta);
             const Azimuth plus = Azimuth::sum(anchor, offset);
             const Azimuth minus = Azimuth::sum(anchor, offset.mirrored());
-            std::vector<FrequencyResponse> solved_here;
-            if (!shared) solved_here = linearise(g, solve(g, airfoil, plus));
-            const auto& at_plus = shared ? *shared : solved_here;
+            const auto& solved_plus =
+                axisymmetric ? shared : linearise(g, solve(g, airfoil, plus), at_plus).get();
             if (delta == 0.0 || delta == pi) // the pair is one azimuth, counted twice
-                return 2.0 * derivatives_at(x, at_plus, {plus});
-            if (fixed_nodes && !shared)
-                return derivatives_at(x, at_plus, {plus}) +
-                       derivatives_at(x, linearise(g, solve(g, airfoil, minus)), {minus});
-            return derivatives_at(x, at_plus, {plus, minus});
+                return 2.0 * derivatives_at(x, solved_plus, {plus});
+            if (fixed_nodes && !axisymmetric)
+                return derivatives_at(x, solved_plus, {plus}) +
+                       derivatives_at(x, linearise(g, solve(g, airfoil, minus), at_minus), {minus});
+            return derivatives_at(x, solved_plus, {plus, minus});
         };
     };
     const auto total = integrate_over_disk(ring_pair, x_hub, options.integration, report);
