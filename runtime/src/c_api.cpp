@@ -47,10 +47,11 @@ bool cross_flow(const propload_rt_table* t) {
 }
 
 // A version 2 steady lookup: the reference frame's loads at (J_axial, pitch, J_cross), turned to
-// the wind's direction.
-inline unsigned cross_flow_steady(const propload_rt_table* t, const LookupTable& table,
-                                  unsigned* hints, double pitch,
-                                  const propload::rt::WindDirection& wind, double coeff[6]) {
+// the wind's direction. The steady lookups are inlined into each entry point, so that a null
+// hint is known there at compile time and its tests vanish.
+[[gnu::always_inline]] inline unsigned
+cross_flow_steady(const propload_rt_table* t, const LookupTable& table, unsigned* hints,
+                  double pitch, const propload::rt::WindDirection& wind, double coeff[6]) {
     const double x[3] = {wind.j_axial, pitch, wind.j_cross};
     if (table.stores_mirror_plane_components) { // the common case: four values per corner
         double stored[4];
@@ -74,8 +75,9 @@ const LookupTable* steady_table(const propload_rt_table* t, double coeff[6]) {
     return table;
 }
 
-unsigned steady_lookup(const propload_rt_table* t, unsigned* hints, double J, double pitch,
-                       double alpha, double beta, double coeff[6]) {
+[[gnu::always_inline]] inline unsigned steady_lookup(const propload_rt_table* t, unsigned* hints,
+                                                     double J, double pitch, double alpha,
+                                                     double beta, double coeff[6]) {
     const LookupTable* table = steady_table(t, coeff);
     if (!table) return PROPLOAD_RT_NO_TABLE;
     if (cross_flow(t))
@@ -86,9 +88,11 @@ unsigned steady_lookup(const propload_rt_table* t, unsigned* hints, double J, do
 }
 
 // A velocity lookup in t's steady table (inline: the batch loop takes the table once).
-inline unsigned velocity_lookup_in(const propload_rt_table* t, const LookupTable& table,
-                                   unsigned* hints, double pitch, double u, double v, double w,
-                                   double n, double diameter, double coeff[6]) {
+[[gnu::always_inline]] inline unsigned velocity_lookup_in(const propload_rt_table* t,
+                                                          const LookupTable& table, unsigned* hints,
+                                                          double pitch, double u, double v,
+                                                          double w, double n, double diameter,
+                                                          double coeff[6]) {
     const double nd = n * diameter, inverse_nd = 1.0 / nd;
     if (!std::isfinite(nd) || !std::isfinite(inverse_nd)) { // also 0, NaN, subnormal
         fill_nan(coeff, 6);
@@ -104,8 +108,9 @@ inline unsigned velocity_lookup_in(const propload_rt_table* t, const LookupTable
     return table.evaluate(x, coeff, t->extrapolate, hints);
 }
 
-unsigned velocity_lookup(const propload_rt_table* t, unsigned* hints, double pitch, double u,
-                         double v, double w, double n, double diameter, double coeff[6]) {
+[[gnu::always_inline]] inline unsigned velocity_lookup(const propload_rt_table* t, unsigned* hints,
+                                                       double pitch, double u, double v, double w,
+                                                       double n, double diameter, double coeff[6]) {
     const LookupTable* table = steady_table(t, coeff);
     if (!table) return PROPLOAD_RT_NO_TABLE;
     return velocity_lookup_in(t, *table, hints, pitch, u, v, w, n, diameter, coeff);

@@ -49,20 +49,16 @@ inline void blend_from(const double* v, const std::size_t* offset, const double*
 // weight is flagged.
 template <std::size_t D, std::size_t C>
 inline unsigned blend_cell(const LookupTable& t, const CellPosition* p, double* out) {
-    std::size_t base = 0, stride = 1, step[D];
+    std::size_t base = 0, offset[D];
     double u[D];
-    for (std::size_t a = D; a-- > 0;) {
-        const std::size_t size = t.axes[a].size();
-        base += p[a].index * stride;
-        step[a] = size > 1 ? stride : 0; // a single breakpoint: fraction 0
+    for (std::size_t a = 0; a < D; ++a) {
+        base += p[a].index * t.point_step[a];
+        offset[a] = t.point_step[a] * C;
         u[a] = p[a].fraction;
-        stride *= size;
     }
-    std::size_t offset[D];
-    for (std::size_t a = 0; a < D; ++a)
-        offset[a] = step[a] * C;
     blend_from<0, D, C>(t.values.data() + base * C, offset, u, out);
-    if ((t.clean_cells.empty() || !t.clean_cells[base]) && corner_flagged<D>(t, base, step, u))
+    if ((t.clean_cells.empty() || !t.clean_cells[base]) &&
+        corner_flagged<D>(t, base, t.point_step.data(), u))
         return PROPLOAD_RT_FLAGGED_POINT;
     return 0;
 }

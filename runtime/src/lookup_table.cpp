@@ -52,6 +52,7 @@ void LookupTable::prepare() {
     for (std::size_t a = dimensions; a-- > 0;) {
         size[a] = axes[a].size();
         stride[a] = s;
+        point_step[a] = size[a] > 1 ? s : 0;
         s *= size[a];
     }
     for (std::size_t p = 0; p < points; ++p) {

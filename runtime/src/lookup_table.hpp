@@ -39,6 +39,9 @@ struct LookupTable {
     // prepare() once values and status are final (the loaders call it). Empty: each lookup
     // checks the status of its corners instead.
     std::vector<std::uint8_t> clean_cells;
+    // The step in points along each axis, 0 on an axis of a single breakpoint (whose fraction is
+    // always 0): a point's index is sum(index_a point_step[a]). Set by prepare().
+    std::array<std::size_t, axis_count> point_step{};
 
     void prepare();
     std::size_t point_count() const;
