@@ -87,12 +87,11 @@ const LookupTable* steady_table(const propload_rt_table* t, double coeff[6]) {
     return table->evaluate(x, coeff, t->extrapolate, hints);
 }
 
-// A velocity lookup in t's steady table (inline: the batch loop takes the table once).
-[[gnu::always_inline]] inline unsigned velocity_lookup_in(const propload_rt_table* t,
-                                                          const LookupTable& table, unsigned* hints,
-                                                          double pitch, double u, double v,
-                                                          double w, double n, double diameter,
-                                                          double coeff[6]) {
+// A velocity lookup in t's steady table (inline, not forced: the batch loop takes the table once,
+// and forced into it the lookup measured 40 % slower, 23 -> 32 ns per point).
+inline unsigned velocity_lookup_in(const propload_rt_table* t, const LookupTable& table,
+                                   unsigned* hints, double pitch, double u, double v, double w,
+                                   double n, double diameter, double coeff[6]) {
     const double nd = n * diameter, inverse_nd = 1.0 / nd;
     if (!std::isfinite(nd) || !std::isfinite(inverse_nd)) { // also 0, NaN, subnormal
         fill_nan(coeff, 6);
