@@ -6,13 +6,16 @@ target_include_directories(propload_bench PRIVATE ${PROJECT_SOURCE_DIR}/generato
 set(bench_case ${PROJECT_SOURCE_DIR}/cases/thesis_listing31/case.xml)
 set(bench_grid ${PROJECT_SOURCE_DIR}/tables/thesis_listing31.grid.xml)
 set(bench_table ${PROJECT_BINARY_DIR}/tables/thesis_listing31.h5)
+set(bench_smooth_case ${CMAKE_CURRENT_SOURCE_DIR}/smooth_polar/case.xml)
 add_custom_command(OUTPUT ${bench_table}
                    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/tables
                    COMMAND propload generate --case ${bench_case} --grid ${bench_grid} -o ${bench_table} --quiet
                    DEPENDS propload ${bench_case} ${bench_grid})
 add_custom_target(bench
                   COMMAND propload_bench --case ${bench_case} --table ${bench_table} --grid ${bench_grid}
-                  COMMAND propload_bench --case ${bench_case} --table ${bench_table} --grid ${bench_grid} --json
+                          --smooth-case ${bench_smooth_case}
+                  COMMAND propload_bench --case ${bench_case} --table ${bench_table} --grid ${bench_grid}
+                          --smooth-case ${bench_smooth_case} --json
                           > ${PROJECT_BINARY_DIR}/bench.json
                   DEPENDS propload_bench ${bench_table} USES_TERMINAL)
 

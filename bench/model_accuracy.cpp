@@ -3,8 +3,10 @@
 // gamma at tolerance 1e-9). Per case and tolerance: the worst error of any component relative to
 // the largest component, the mean section solves and the mean CPU time per evaluation, for
 // axial and inclined points (attached and stalled alike).
-// usage: propload_model_accuracy SOURCE_DIR [--points N] [--case NAME] [--json] [--verbose]
-// --verbose lists the points where the error exceeds the tolerance.
+// usage: propload_model_accuracy SOURCE_DIR [--points N] [--case NAME] [--case-file CASE.xml]
+//        [--json] [--verbose]
+// --case-file measures that case alone (e.g. bench/smooth_polar/case.xml); --verbose lists the
+// points where the error exceeds the tolerance.
 #include "io/case_file.hpp"
 #include "model/stall.hpp"
 #include "model/unsteady.hpp"
@@ -72,28 +74,38 @@ PointResult measure(const Propeller& p, const OperatingPoint& op) {
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: propload_model_accuracy SOURCE_DIR [--points N] [--json]\n");
+        std::fprintf(stderr, "usage: propload_model_accuracy SOURCE_DIR [--points N] [--case NAME] "
+                             "[--case-file CASE.xml] [--json] [--verbose]\n");
         return 2;
     }
     const std::string source = argv[1];
     int points = 100;
     bool json = false, verbose = false;
-    std::string only;
+    std::string only, case_file_path;
     for (int i = 2; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--verbose") verbose = true;
         if (a == "--case" && i + 1 < argc) only = argv[++i];
+        if (a == "--case-file" && i + 1 < argc) case_file_path = argv[++i];
         if (a == "--points" && i + 1 < argc)
             points = std::max(1, std::atoi(argv[++i]));
         else if (a == "--json")
             json = true;
     }
-    const char* cases[] = {"thesis_listing31", "navy5868-9",   "beaver",      "apc10x7sf",
-                           "apce10x5",         "nr640_3blade", "nr640_2blade"};
+    std::vector<std::string> cases, paths;
+    for (const char* name : {"thesis_listing31", "navy5868-9", "beaver", "apc10x7sf", "apce10x5",
+                             "nr640_3blade", "nr640_2blade"}) {
+        cases.push_back(name);
+        paths.push_back(source + "/cases/" + name + "/case.xml");
+    }
+    if (!case_file_path.empty()) {
+        cases = {case_file_path};
+        paths = {case_file_path};
+    }
     if (json) std::printf("{\"tolerances\": [1e-3, 1e-4, 1e-5], \"cases\": {");
-    for (std::size_t c = 0; c < std::size(cases); ++c) {
+    for (std::size_t c = 0; c < cases.size(); ++c) {
         if (!only.empty() && only != cases[c]) continue;
-        const auto case_file = read_case_file(source + "/cases/" + cases[c] + "/case.xml");
+        const auto case_file = read_case_file(paths[c]);
         const Propeller& p = case_file.propeller;
         std::mt19937_64 rng(2026 + c);
         const auto uniform = [&](double a, double b) {
@@ -123,13 +135,13 @@ int main(int argc, char** argv) {
                 if (results[i].error[t] <= tolerances[t]) continue;
                 std::printf("  %s J %.4f pitch %.3f deg alpha %.3f deg beta %.3f deg%s: tol %g "
                             "error %.2e\n",
-                            cases[c], ops[i].advance_ratio, ops[i].pitch_rad / deg,
+                            cases[c].c_str(), ops[i].advance_ratio, ops[i].pitch_rad / deg,
                             ops[i].alpha_rad / deg, ops[i].beta_rad / deg,
                             results[i].stalled ? " (stalled)" : "", tolerances[t],
                             results[i].error[t]);
             }
         }
-        if (json) std::printf("%s\"%s\": {", c ? ", " : "", cases[c]);
+        if (json) std::printf("%s\"%s\": {", c ? ", " : "", cases[c].c_str());
         for (const bool axial : {true, false}) {
             double worst[3] = {}, seconds[3] = {}, solves[3] = {};
             int n = 0, stalled = 0;
@@ -153,7 +165,8 @@ int main(int argc, char** argv) {
                                 tolerances[t], worst[t], 1e3 * seconds[t] / n, solves[t] / n);
                 std::printf("}");
             } else {
-                std::printf("%-17s %-8s %3d points (%2d stalled)", cases[c], kind, n, stalled);
+                std::printf("%-17s %-8s %3d points (%2d stalled)", cases[c].c_str(), kind, n,
+                            stalled);
                 for (int t = 0; t < 3; ++t)
                     std::printf(" | tol %g: err %.1e, %.3f ms, %5.0f solves", tolerances[t],
                                 worst[t], 1e3 * seconds[t] / n, solves[t] / n);

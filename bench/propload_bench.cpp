@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <random>
 #include <span>
 #include <string>
@@ -120,10 +121,60 @@ std::vector<double> node_values(const propload_rt_table* t) {
     return values;
 }
 
+// The direct model's times, in seconds: steady axial and at alpha 10 deg at tolerance 1e-5 (the
+// default), the unsteady derivatives at alpha 10 deg, and the section solves of each.
+struct DirectTimings {
+    double axial, inclined, unsteady, unsteady_both, per_added_frequency;
+    double unsteady_both_1e4, per_added_frequency_1e4; // both derivatives at tolerance 1e-4
+    long sections_inclined, sections_unsteady_1e4;
+};
+
+DirectTimings time_direct(const Propeller& prop, double advance_ratio, double pitch_rad) {
+    DirectTimings t{};
+    volatile double sink = 0.0;
+    const SteadyOptions defaults;
+    const OperatingPoint axial{advance_ratio, pitch_rad, 0.0, 0.0};
+    const OperatingPoint inclined{advance_ratio, pitch_rad, 10.0 * M_PI / 180.0, 0.0};
+    t.axial =
+        time_median(21, 1, [&] { sink = sink + prop.steady(axial, defaults).coefficients[0]; });
+    t.inclined =
+        time_median(7, 1, [&] { sink = sink + prop.steady(inclined, defaults).coefficients[0]; });
+    const double one_freq[1] = {1.0};
+    t.unsteady = time_median(7, 1, [&] {
+        sink = sink + unsteady_derivatives(prop, inclined, InflowAngle::alpha, one_freq, defaults)
+                          .derivatives[0][2]
+                          .real();
+    });
+    // Both derivatives in one integration (#12's measure), and what each added frequency costs.
+    constexpr InflowAngle both[2] = {InflowAngle::alpha, InflowAngle::beta};
+    const double seven_freq[7] = {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
+    const auto both_at = [&](std::span<const double> frequencies, const SteadyOptions& options,
+                             int repetitions) {
+        return time_median(repetitions, 1, [&] {
+            sink = sink + unsteady_derivatives(prop, inclined, both, frequencies, options)[0]
+                              .derivatives[0][2]
+                              .real();
+        });
+    };
+    t.unsteady_both = both_at(one_freq, defaults, 7);
+    t.per_added_frequency = (both_at(seven_freq, defaults, 5) - t.unsteady_both) / 6.0;
+    // The same at tolerance 1e-4, the accuracy the faster-direct-evaluation issue asks of the
+    // unsteady derivatives (and the default grid's unsteadyTolerance is looser still).
+    SteadyOptions unsteady_accuracy;
+    unsteady_accuracy.integration.tolerance = 1e-4;
+    t.unsteady_both_1e4 = both_at(one_freq, unsteady_accuracy, 5);
+    t.per_added_frequency_1e4 =
+        (both_at(seven_freq, unsteady_accuracy, 5) - t.unsteady_both_1e4) / 6.0;
+    t.sections_inclined = prop.steady(inclined, defaults).counts.sections;
+    t.sections_unsteady_1e4 =
+        unsteady_derivatives(prop, inclined, both, one_freq, unsteady_accuracy)[0].counts.sections;
+    return t;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string case_path, table_path, grid_path, sample_path;
+    std::string case_path, table_path, grid_path, sample_path, smooth_path;
     bool json = false;
     int points = 2000;
     for (int i = 1; i < argc; ++i) {
@@ -141,9 +192,12 @@ int main(int argc, char** argv) {
             sample_path = next();
         else if (a == "--points")
             points = std::stoi(next());
+        else if (a == "--smooth-case")
+            smooth_path = next();
         else {
             std::fprintf(stderr, "usage: propload_bench --case CASE.xml --table TABLE.h5 [--grid "
-                                 "GRID.xml] [--json] [--points N] [--sample-table OTHER.h5]\n");
+                                 "GRID.xml] [--json] [--points N] [--sample-table OTHER.h5] "
+                                 "[--smooth-case CASE.xml]\n");
             return 2;
         }
     }
@@ -261,50 +315,12 @@ int main(int argc, char** argv) {
                 }
             });
     }
-    // 5. Direct evaluation at the default tolerance (1e-5), axial and inclined; unsteady.
-    const SteadyOptions defaults;
-    const OperatingPoint axial{mid_of(0), mid_of(1), 0.0, 0.0};
-    const OperatingPoint inclined{mid_of(0), mid_of(1), 10.0 * M_PI / 180.0, 0.0};
-    const double direct_axial =
-        time_median(21, 1, [&] { sink = sink + prop.steady(axial, defaults).coefficients[0]; });
-    const double direct_inclined =
-        time_median(7, 1, [&] { sink = sink + prop.steady(inclined, defaults).coefficients[0]; });
-    const double one_freq[1] = {1.0};
-    const double direct_unsteady = time_median(7, 1, [&] {
-        sink = sink + unsteady_derivatives(prop, inclined, InflowAngle::alpha, one_freq, defaults)
-                          .derivatives[0][2]
-                          .real();
-    });
-    // Both derivatives in one integration (#12's measure), and what each added frequency costs.
-    constexpr InflowAngle both[2] = {InflowAngle::alpha, InflowAngle::beta};
-    const double direct_unsteady_both = time_median(7, 1, [&] {
-        sink = sink + unsteady_derivatives(prop, inclined, both, one_freq, defaults)[0]
-                          .derivatives[0][2]
-                          .real();
-    });
-    const double seven_freq[7] = {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
-    const double direct_unsteady_both_7 = time_median(5, 1, [&] {
-        sink = sink + unsteady_derivatives(prop, inclined, both, seven_freq, defaults)[0]
-                          .derivatives[0][2]
-                          .real();
-    });
-    const double per_added_frequency = (direct_unsteady_both_7 - direct_unsteady_both) / 6.0;
-    // The same at tolerance 1e-4, the accuracy the faster-direct-evaluation issue asks of the
-    // unsteady derivatives (and the default grid's unsteadyTolerance is looser still).
-    SteadyOptions unsteady_accuracy;
-    unsteady_accuracy.integration.tolerance = 1e-4;
-    const auto unsteady_both_at = [&](std::span<const double> frequencies) {
-        return time_median(5, 1, [&] {
-            sink =
-                sink + unsteady_derivatives(prop, inclined, both, frequencies, unsteady_accuracy)[0]
-                           .derivatives[0][2]
-                           .real();
-        });
-    };
-    const double direct_unsteady_both_1e4 = unsteady_both_at(one_freq);
-    const double per_added_frequency_1e4 =
-        (unsteady_both_at(seven_freq) - direct_unsteady_both_1e4) / 6.0;
-    const long sections_inclined = prop.steady(inclined, defaults).counts.sections;
+    // 5. Direct evaluation at the middle of the table's axes; and on the same propeller with a
+    // smooth polar (--smooth-case), which shows what the integrands' smoothness costs.
+    const DirectTimings timed = time_direct(prop, mid_of(0), mid_of(1));
+    std::optional<DirectTimings> smooth;
+    if (!smooth_path.empty())
+        smooth = time_direct(read_case_file(smooth_path).propeller, mid_of(0), mid_of(1));
 
     // 6. Table error against direct evaluation at random points of the domain (of the table, or
     // of --sample-table), with the table's own tolerance, relative to each component's range.
@@ -386,7 +402,7 @@ int main(int argc, char** argv) {
     if (sample_table != table) propload_rt_close(sample_table);
     propload_rt_close(table);
 
-    const double speedup = direct_inclined / steady_lookup;
+    const double speedup = timed.inclined / steady_lookup;
     if (json) {
         std::printf(
             "{\"steady_lookup_ns\": %.2f, \"steady_lookup_angles_ns\": %.2f, "
@@ -410,16 +426,28 @@ int main(int argc, char** argv) {
             "\"unsteady_table_rel_rms_error_random\": %.4g, "
             "\"unsteady_table_rel_max_error_random\": %.4g, \"unsteady_table_error_points\": %d, "
             "\"machine\": \"%s, %u cores\", \"table\": "
-            "\"%s\", \"case\": \"%s\"}\n",
+            "\"%s\", \"case\": \"%s\", \"sections_per_unsteady_evaluation_tol_1e4\": %ld",
             steady_lookup * 1e9, steady_lookup_angles * 1e9, hinted * 1e9, unsteady_lookup * 1e9,
             unsteady_both * 1e9, v2 ? 2 : 1, attached_rms_worst, attached_max_worst, table_points,
-            table_bytes, 1.0 / batch, direct_axial * 1e6, direct_inclined * 1e6,
-            direct_unsteady * 1e6, direct_unsteady_both * 1e6, per_added_frequency * 1e6,
-            direct_unsteady_both_1e4 * 1e6, per_added_frequency_1e4 * 1e6, speedup,
+            table_bytes, 1.0 / batch, timed.axial * 1e6, timed.inclined * 1e6, timed.unsteady * 1e6,
+            timed.unsteady_both * 1e6, timed.per_added_frequency * 1e6,
+            timed.unsteady_both_1e4 * 1e6, timed.per_added_frequency_1e4 * 1e6, speedup,
             attached_rms_worst, attached_max_worst, stalled_rms_worst, attached_errors.n,
-            stalled_errors.n, sections_inclined, generate_1, generate_2, unsteady_error.worst_rms,
-            unsteady_error.worst_max, unsteady_error.points, cpu_model().c_str(),
-            std::thread::hardware_concurrency(), table_path.c_str(), case_path.c_str());
+            stalled_errors.n, timed.sections_inclined, generate_1, generate_2,
+            unsteady_error.worst_rms, unsteady_error.worst_max, unsteady_error.points,
+            cpu_model().c_str(), std::thread::hardware_concurrency(), table_path.c_str(),
+            case_path.c_str(), timed.sections_unsteady_1e4);
+        if (smooth)
+            std::printf(", \"smooth_polar_case\": \"%s\", \"smooth_polar_direct_steady_axial_us\": "
+                        "%.1f, \"smooth_polar_direct_steady_inclined_us\": %.1f, "
+                        "\"smooth_polar_sections_per_inclined_evaluation\": %ld, "
+                        "\"smooth_polar_direct_unsteady_both_tol_1e4_us\": %.1f, "
+                        "\"smooth_polar_direct_unsteady_per_added_frequency_tol_1e4_us\": %.1f, "
+                        "\"smooth_polar_sections_per_unsteady_evaluation_tol_1e4\": %ld",
+                        smooth_path.c_str(), smooth->axial * 1e6, smooth->inclined * 1e6,
+                        smooth->sections_inclined, smooth->unsteady_both_1e4 * 1e6,
+                        smooth->per_added_frequency_1e4 * 1e6, smooth->sections_unsteady_1e4);
+        std::printf("}\n");
     } else {
         std::printf("machine: %s, %u cores\ntable: %s\n", cpu_model().c_str(),
                     std::thread::hardware_concurrency(), table_path.c_str());
@@ -431,14 +459,26 @@ int main(int argc, char** argv) {
         std::printf("batch throughput                  %10.3g lookups/s\n", 1.0 / batch);
         std::printf("unsteady lookup, one derivative   %10.1f ns\n", unsteady_lookup * 1e9);
         std::printf("unsteady lookup, both, any a, b   %10.1f ns\n", unsteady_both * 1e9);
-        std::printf("direct steady, axial              %10.1f us\n", direct_axial * 1e6);
+        std::printf("direct steady, axial              %10.1f us\n", timed.axial * 1e6);
         std::printf("direct steady, alpha 10 deg       %10.1f us (%ld section solves)\n",
-                    direct_inclined * 1e6, sections_inclined);
-        std::printf("direct unsteady, alpha 10 deg     %10.1f us\n", direct_unsteady * 1e6);
+                    timed.inclined * 1e6, timed.sections_inclined);
+        std::printf("direct unsteady, alpha 10 deg     %10.1f us\n", timed.unsteady * 1e6);
         std::printf("  both derivatives, one frequency %10.1f us; each added frequency %.1f us\n",
-                    direct_unsteady_both * 1e6, per_added_frequency * 1e6);
-        std::printf("  the same at tolerance 1e-4      %10.1f us; each added frequency %.1f us\n",
-                    direct_unsteady_both_1e4 * 1e6, per_added_frequency_1e4 * 1e6);
+                    timed.unsteady_both * 1e6, timed.per_added_frequency * 1e6);
+        std::printf(
+            "  the same at tolerance 1e-4      %10.1f us; each added frequency %.1f us (%ld "
+            "section solves)\n",
+            timed.unsteady_both_1e4 * 1e6, timed.per_added_frequency_1e4 * 1e6,
+            timed.sections_unsteady_1e4);
+        if (smooth)
+            std::printf(
+                "the same propeller with a smooth polar (%s):\n"
+                "  direct steady, axial %.1f us; alpha 10 deg %.1f us (%ld section solves)\n"
+                "  both unsteady derivatives, tolerance 1e-4: %.1f us; each added frequency "
+                "%.1f us (%ld section solves)\n",
+                smooth_path.c_str(), smooth->axial * 1e6, smooth->inclined * 1e6,
+                smooth->sections_inclined, smooth->unsteady_both_1e4 * 1e6,
+                smooth->per_added_frequency_1e4 * 1e6, smooth->sections_unsteady_1e4);
         std::printf("speed-up (direct inclined/lookup) %10.3g\n", speedup);
         std::printf("table error vs direct, relative to each component's range (CFx CFy CFz CMx "
                     "CMy CMz):\n");
