@@ -39,6 +39,8 @@ macro(propload_cli name code regex)
 endmacro()
 propload_cli(eval_json 0 "\"CFx\": [-0-9.e]+, \"CFy\": .*\"converged\": true" eval --case ${navy} --J 0.6 --beta75-deg 25 --json)
 propload_cli(eval_text 0 "converged yes" eval --case ${navy} --J 0.6 --beta75-deg 25 --alpha-deg 10)
+# The bench's smooth-polar case (bench/smooth_polar) stays a readable case.
+propload_cli(eval_smooth_polar_case 0 "converged yes" eval --case ${PROJECT_SOURCE_DIR}/bench/smooth_polar/case.xml --J 1.6 --beta75-deg 30 --alpha-deg 10)
 propload_cli(sweep_csv 0 "^J,pitch_deg,beta75_deg,alpha_deg,beta_deg,CFx,CFy,CFz,CMx,CMy,CMz,CT,CP,eta,converged" sweep --case ${navy} --J 0:1:0.5 --beta75-deg 25)
 propload_cli(best_pitch 0 "\"eta\": 0\\.[5-9]" best-pitch --case ${navy} --J 1.0 --json)
 propload_cli(malformed_xml 2 "malformed.xml:10: malformed XML: mismatched tag: <TwistTable> of line 7 is closed by another name" eval --case ${bad}/malformed.xml --J 0.5 --pitch-deg 20)

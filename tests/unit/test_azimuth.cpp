@@ -16,11 +16,15 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
+// Against libm at run time: through a volatile, so that the compiler cannot evaluate a constant
+// angle's sine itself (correctly rounded, where libm may differ by an ulp).
 void check_equal_to_libm(double gamma) {
     const Azimuth a = Azimuth::of_ring_node(gamma);
+    volatile double opaque = gamma;
+    const double at_run_time = opaque;
     BOOST_TEST(a.gamma == gamma);
-    BOOST_TEST(a.sin == std::sin(gamma));
-    BOOST_TEST(a.cos == std::cos(gamma));
+    BOOST_TEST(a.sin == std::sin(at_run_time));
+    BOOST_TEST(a.cos == std::cos(at_run_time));
 }
 
 } // namespace
