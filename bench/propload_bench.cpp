@@ -171,6 +171,24 @@ DirectTimings time_direct(const Propeller& prop, double advance_ratio, double pi
     return t;
 }
 
+// The direct model's figures on the smooth-polar case, as JSON keys (after the others) or text.
+void print_smooth_polar(const DirectTimings& t, const std::string& path, bool json) {
+    const char* format =
+        json ? ", \"smooth_polar_case\": \"%s\", \"smooth_polar_direct_steady_axial_us\": %.1f, "
+               "\"smooth_polar_direct_steady_inclined_us\": %.1f, "
+               "\"smooth_polar_sections_per_inclined_evaluation\": %ld, "
+               "\"smooth_polar_direct_unsteady_both_tol_1e4_us\": %.1f, "
+               "\"smooth_polar_direct_unsteady_per_added_frequency_tol_1e4_us\": %.1f, "
+               "\"smooth_polar_sections_per_unsteady_evaluation_tol_1e4\": %ld"
+             : "the same propeller with a smooth polar (%s):\n"
+               "  direct steady, axial %.1f us; alpha 10 deg %.1f us (%ld section solves)\n"
+               "  both unsteady derivatives, tolerance 1e-4: %.1f us; each added frequency "
+               "%.1f us (%ld section solves)\n";
+    std::printf(format, path.c_str(), t.axial * 1e6, t.inclined * 1e6, t.sections_inclined,
+                t.unsteady_both_1e4 * 1e6, t.per_added_frequency_1e4 * 1e6,
+                t.sections_unsteady_1e4);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -437,16 +455,7 @@ int main(int argc, char** argv) {
             unsteady_error.worst_rms, unsteady_error.worst_max, unsteady_error.points,
             cpu_model().c_str(), std::thread::hardware_concurrency(), table_path.c_str(),
             case_path.c_str(), timed.sections_unsteady_1e4);
-        if (smooth)
-            std::printf(", \"smooth_polar_case\": \"%s\", \"smooth_polar_direct_steady_axial_us\": "
-                        "%.1f, \"smooth_polar_direct_steady_inclined_us\": %.1f, "
-                        "\"smooth_polar_sections_per_inclined_evaluation\": %ld, "
-                        "\"smooth_polar_direct_unsteady_both_tol_1e4_us\": %.1f, "
-                        "\"smooth_polar_direct_unsteady_per_added_frequency_tol_1e4_us\": %.1f, "
-                        "\"smooth_polar_sections_per_unsteady_evaluation_tol_1e4\": %ld",
-                        smooth_path.c_str(), smooth->axial * 1e6, smooth->inclined * 1e6,
-                        smooth->sections_inclined, smooth->unsteady_both_1e4 * 1e6,
-                        smooth->per_added_frequency_1e4 * 1e6, smooth->sections_unsteady_1e4);
+        if (smooth) print_smooth_polar(*smooth, smooth_path, true);
         std::printf("}\n");
     } else {
         std::printf("machine: %s, %u cores\ntable: %s\n", cpu_model().c_str(),
@@ -470,15 +479,7 @@ int main(int argc, char** argv) {
             "section solves)\n",
             timed.unsteady_both_1e4 * 1e6, timed.per_added_frequency_1e4 * 1e6,
             timed.sections_unsteady_1e4);
-        if (smooth)
-            std::printf(
-                "the same propeller with a smooth polar (%s):\n"
-                "  direct steady, axial %.1f us; alpha 10 deg %.1f us (%ld section solves)\n"
-                "  both unsteady derivatives, tolerance 1e-4: %.1f us; each added frequency "
-                "%.1f us (%ld section solves)\n",
-                smooth_path.c_str(), smooth->axial * 1e6, smooth->inclined * 1e6,
-                smooth->sections_inclined, smooth->unsteady_both_1e4 * 1e6,
-                smooth->per_added_frequency_1e4 * 1e6, smooth->sections_unsteady_1e4);
+        if (smooth) print_smooth_polar(*smooth, smooth_path, false);
         std::printf("speed-up (direct inclined/lookup) %10.3g\n", speedup);
         std::printf("table error vs direct, relative to each component's range (CFx CFy CFz CMx "
                     "CMy CMz):\n");
