@@ -6,7 +6,6 @@
 
 #include <array>
 #include <cmath>
-#include <functional>
 #include <initializer_list>
 #include <numbers>
 
@@ -173,12 +172,13 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
     // The section's response at every frequency, into per_frequency (its capacity kept, so that
     // a ring's sections allocate once).
     const auto linearise = [&](const SectionGeometry& g, const SectionSolution& solution,
-                               std::vector<FrequencyResponse>& per_frequency) {
+                               std::vector<FrequencyResponse>& per_frequency)
+        -> const std::vector<FrequencyResponse>& {
         const SectionLinearisation section(g, solution.equations);
         per_frequency.clear();
         for (std::size_t f = 0; f < nf; ++f)
             per_frequency.push_back(section.at(frequencies[f], log_frequencies[f]));
-        return std::cref(per_frequency);
+        return per_frequency;
     };
     // The derivatives of one section at the azimuths that share its steady solution (one, the
     // pair gamma_c +- delta, or in axial flow every azimuth), summed.
@@ -224,7 +224,7 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
             const Azimuth plus = Azimuth::sum(anchor, offset);
             const Azimuth minus = Azimuth::sum(anchor, offset.mirrored());
             const auto& solved_plus =
-                axisymmetric ? shared : linearise(g, solve(g, airfoil, plus), at_plus).get();
+                axisymmetric ? shared : linearise(g, solve(g, airfoil, plus), at_plus);
             if (delta == 0.0 || delta == pi) // the pair is one azimuth, counted twice
                 return 2.0 * derivatives_at(x, solved_plus, {plus});
             if (fixed_nodes && !axisymmetric)
