@@ -92,20 +92,18 @@ int main(int argc, char** argv) {
         else if (a == "--json")
             json = true;
     }
-    std::vector<std::string> cases, paths;
+    struct NamedCase {
+        std::string name, path;
+    };
+    std::vector<NamedCase> cases;
     for (const char* name : {"thesis_listing31", "navy5868-9", "beaver", "apc10x7sf", "apce10x5",
-                             "nr640_3blade", "nr640_2blade"}) {
-        cases.push_back(name);
-        paths.push_back(source + "/cases/" + name + "/case.xml");
-    }
-    if (!case_file_path.empty()) {
-        cases = {case_file_path};
-        paths = {case_file_path};
-    }
+                             "nr640_3blade", "nr640_2blade"})
+        cases.push_back({name, source + "/cases/" + name + "/case.xml"});
+    if (!case_file_path.empty()) cases = {{case_file_path, case_file_path}};
     if (json) std::printf("{\"tolerances\": [1e-3, 1e-4, 1e-5], \"cases\": {");
     for (std::size_t c = 0; c < cases.size(); ++c) {
-        if (!only.empty() && only != cases[c]) continue;
-        const auto case_file = read_case_file(paths[c]);
+        if (!only.empty() && only != cases[c].name) continue;
+        const auto case_file = read_case_file(cases[c].path);
         const Propeller& p = case_file.propeller;
         std::mt19937_64 rng(2026 + c);
         const auto uniform = [&](double a, double b) {
@@ -135,13 +133,13 @@ int main(int argc, char** argv) {
                 if (results[i].error[t] <= tolerances[t]) continue;
                 std::printf("  %s J %.4f pitch %.3f deg alpha %.3f deg beta %.3f deg%s: tol %g "
                             "error %.2e\n",
-                            cases[c].c_str(), ops[i].advance_ratio, ops[i].pitch_rad / deg,
+                            cases[c].name.c_str(), ops[i].advance_ratio, ops[i].pitch_rad / deg,
                             ops[i].alpha_rad / deg, ops[i].beta_rad / deg,
                             results[i].stalled ? " (stalled)" : "", tolerances[t],
                             results[i].error[t]);
             }
         }
-        if (json) std::printf("%s\"%s\": {", c ? ", " : "", cases[c].c_str());
+        if (json) std::printf("%s\"%s\": {", c ? ", " : "", cases[c].name.c_str());
         for (const bool axial : {true, false}) {
             double worst[3] = {}, seconds[3] = {}, solves[3] = {};
             int n = 0, stalled = 0;
@@ -165,7 +163,7 @@ int main(int argc, char** argv) {
                                 tolerances[t], worst[t], 1e3 * seconds[t] / n, solves[t] / n);
                 std::printf("}");
             } else {
-                std::printf("%-17s %-8s %3d points (%2d stalled)", cases[c].c_str(), kind, n,
+                std::printf("%-17s %-8s %3d points (%2d stalled)", cases[c].name.c_str(), kind, n,
                             stalled);
                 for (int t = 0; t < 3; ++t)
                     std::printf(" | tol %g: err %.1e, %.3f ms, %5.0f solves", tolerances[t],
