@@ -6,12 +6,16 @@
 find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(propload_rt_core OBJECT src/grid_axis.cpp src/lookup_table.cpp src/table_set.cpp src/rt_binary.cpp
-                                    src/table_file.cpp src/sha256.cpp src/file_digest.cpp
-                                    src/c_api.cpp src/flag_text.cpp)
-set_target_properties(propload_rt_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(propload_rt_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                                   $<INSTALL_INTERFACE:include>)
-target_link_libraries(propload_rt_core PRIVATE propload_warnings)
+                                    src/table_file.cpp src/sha256.cpp src/file_digest.cpp src/flag_text.cpp)
+# The C ABI apart: its lookups are compiled for baseline x86-64 and for AVX2 (src/isa_clones.hpp),
+# and the tests build it once more with the baseline only, to compare the two bit for bit.
+add_library(propload_rt_c_api OBJECT src/c_api.cpp)
+foreach(part propload_rt_core propload_rt_c_api)
+  set_target_properties(${part} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${part} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:include>)
+  target_link_libraries(${part} PRIVATE propload_warnings)
+endforeach()
 
 add_library(propload_rt_hdf5_loader OBJECT src/hdf5_table_reader.cpp src/hdf5_attributes.cpp
                                            src/hdf5_global_heap.cpp src/hdf5_storage.cpp)
@@ -34,13 +38,15 @@ foreach(lib propload_rt propload_rt_shared)
     add_library(${lib} SHARED)
     set_target_properties(${lib} PROPERTIES OUTPUT_NAME propload_rt VERSION ${PROJECT_VERSION} SOVERSION 1)
   endif()
-  target_sources(${lib} PRIVATE $<TARGET_OBJECTS:propload_rt_core> $<TARGET_OBJECTS:propload_rt_hdf5_loader>)
+  target_sources(${lib} PRIVATE $<TARGET_OBJECTS:propload_rt_core> $<TARGET_OBJECTS:propload_rt_c_api>
+                                $<TARGET_OBJECTS:propload_rt_hdf5_loader>)
   target_include_directories(${lib} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                            $<INSTALL_INTERFACE:include>)
   target_link_libraries(${lib} PRIVATE ${HDF5_C_LIBRARIES} $<$<BOOL:${PROPLOAD_MPI}>:MPI::MPI_C>)
 endforeach()
 
-add_library(propload_rt_nohdf5 STATIC $<TARGET_OBJECTS:propload_rt_core> $<TARGET_OBJECTS:propload_rt_nohdf5_loader>)
+add_library(propload_rt_nohdf5 STATIC $<TARGET_OBJECTS:propload_rt_core> $<TARGET_OBJECTS:propload_rt_c_api>
+                                      $<TARGET_OBJECTS:propload_rt_nohdf5_loader>)
 target_include_directories(propload_rt_nohdf5 PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                      $<INSTALL_INTERFACE:include>)
 add_library(propload::runtime ALIAS propload_rt)

@@ -236,3 +236,24 @@ add_test(NAME export_jsbsim_xml COMMAND bash -c "\"$0\" export --format jsbsim \
          $<TARGET_FILE:propload> ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5 ${CMAKE_CURRENT_BINARY_DIR}/export_jsbsim)
 set_tests_properties(export_jsbsim_xml PROPERTIES FIXTURES_REQUIRED runtime_table)
 propload_cli(export_jsbsim_sense 2 "--sense must be 1 or -1" export --format jsbsim ${bad}/nothere.h5 ${CMAKE_CURRENT_BINARY_DIR}/never --sense 2)
+
+# The lookups' AVX2 clones against the baseline x86-64 build of the same C ABI, bit for bit: the
+# runtime compiled once more without the clones, and one digest program linked against each.
+find_package(HDF5 REQUIRED COMPONENTS C)
+add_library(propload_rt_c_api_baseline OBJECT ${PROJECT_SOURCE_DIR}/runtime/src/c_api.cpp)
+target_compile_definitions(propload_rt_c_api_baseline PRIVATE PROPLOAD_RT_NO_ISA_CLONES)
+target_include_directories(propload_rt_c_api_baseline PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
+add_library(propload_rt_baseline_isa STATIC $<TARGET_OBJECTS:propload_rt_core> $<TARGET_OBJECTS:propload_rt_c_api_baseline>
+                                            $<TARGET_OBJECTS:propload_rt_hdf5_loader>)
+target_link_libraries(propload_rt_baseline_isa PRIVATE ${HDF5_C_LIBRARIES} $<$<BOOL:${PROPLOAD_MPI}>:MPI::MPI_C>)
+foreach(variant lookup_digest lookup_digest_baseline_isa)
+  add_executable(${variant} isa/lookup_digest.cpp)
+  target_include_directories(${variant} PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
+  target_link_libraries(${variant} PRIVATE propload_warnings)
+endforeach()
+target_link_libraries(lookup_digest PRIVATE propload_rt)
+target_link_libraries(lookup_digest_baseline_isa PRIVATE propload_rt_baseline_isa)
+add_test(NAME runtime_isa_equivalence COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/isa/compare_digests.sh
+         $<TARGET_FILE:lookup_digest> $<TARGET_FILE:lookup_digest_baseline_isa>
+         ${CMAKE_CURRENT_BINARY_DIR}/runtime_small.h5 ${CMAKE_CURRENT_BINARY_DIR}/cross_flow_export.h5)
+set_tests_properties(runtime_isa_equivalence PROPERTIES FIXTURES_REQUIRED "runtime_table;cross_flow_export")

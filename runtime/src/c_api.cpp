@@ -2,6 +2,7 @@
 #include "../include/propload/runtime.h"
 #include "flag_text.hpp"
 #include "interpolation_kernel.hpp"
+#include "isa_clones.hpp"
 #include "rt_binary.hpp"
 #include "table_file.hpp"
 #include "table_format_v2.hpp"
@@ -87,11 +88,12 @@ const LookupTable* steady_table(const propload_rt_table* t, double coeff[6]) {
     return table->evaluate(x, coeff, t->extrapolate, hints);
 }
 
-// A velocity lookup in t's steady table (inline, not forced: the batch loop takes the table once,
-// and forced into it the lookup measured 40 % slower, 23 -> 32 ns per point).
-inline unsigned velocity_lookup_in(const propload_rt_table* t, const LookupTable& table,
-                                   unsigned* hints, double pitch, double u, double v, double w,
-                                   double n, double diameter, double coeff[6]) {
+// A velocity lookup in t's steady table.
+[[gnu::always_inline]] inline unsigned velocity_lookup_in(const propload_rt_table* t,
+                                                          const LookupTable& table, unsigned* hints,
+                                                          double pitch, double u, double v,
+                                                          double w, double n, double diameter,
+                                                          double coeff[6]) {
     const double nd = n * diameter, inverse_nd = 1.0 / nd;
     if (!std::isfinite(nd) || !std::isfinite(inverse_nd)) { // also 0, NaN, subnormal
         fill_nan(coeff, 6);
@@ -107,6 +109,15 @@ inline unsigned velocity_lookup_in(const propload_rt_table* t, const LookupTable
     return table.evaluate(x, coeff, t->extrapolate, hints);
 }
 
+// One point of the batch: out of line, so that the loop stays small (the lookup forced into the
+// loop measured 40 % slower, 23 -> 32 ns per point).
+PROPLOAD_RT_OUT_OF_LINE unsigned batch_velocity_lookup(const propload_rt_table* t,
+                                                       const LookupTable& table, double pitch,
+                                                       double u, double v, double w, double n,
+                                                       double diameter, double coeff[6]) {
+    return velocity_lookup_in(t, table, nullptr, pitch, u, v, w, n, diameter, coeff);
+}
+
 [[gnu::always_inline]] inline unsigned velocity_lookup(const propload_rt_table* t, unsigned* hints,
                                                        double pitch, double u, double v, double w,
                                                        double n, double diameter, double coeff[6]) {
@@ -117,14 +128,15 @@ inline unsigned velocity_lookup_in(const propload_rt_table* t, const LookupTable
 
 // The cell of a derivative table, and one table's cell blended: out of line, so that the
 // unsteady lookup's loop stays small.
-[[gnu::noinline]] unsigned locate_derivative(const LookupTable& table, const double* x,
-                                             bool extrapolate, propload::rt::CellPosition* cell) {
+PROPLOAD_RT_OUT_OF_LINE unsigned locate_derivative(const LookupTable& table, const double* x,
+                                                   bool extrapolate,
+                                                   propload::rt::CellPosition* cell) {
     return propload::rt::locate_cell<4>(table, x, extrapolate, nullptr, cell);
 }
 
-[[gnu::noinline]] unsigned blend_derivative(const LookupTable& table,
-                                            const propload::rt::CellPosition* cell,
-                                            double* reference) {
+PROPLOAD_RT_OUT_OF_LINE unsigned blend_derivative(const LookupTable& table,
+                                                  const propload::rt::CellPosition* cell,
+                                                  double* reference) {
     return propload::rt::blend_components<4, 12>(table, cell, reference);
 }
 
@@ -244,8 +256,9 @@ void propload_rt_close(propload_rt_table* t) {
     delete t;
 }
 
-unsigned propload_rt_steady(const propload_rt_table* t, double J, double pitch, double alpha,
-                            double beta, double coeff[6]) {
+PROPLOAD_RT_ISA_CLONES unsigned propload_rt_steady(const propload_rt_table* t, double J,
+                                                   double pitch, double alpha, double beta,
+                                                   double coeff[6]) {
     return steady_lookup(t, nullptr, J, pitch, alpha, beta, coeff);
 }
 
@@ -254,8 +267,10 @@ unsigned propload_rt_steady_hinted(const propload_rt_table* t, propload_rt_hint*
     return steady_lookup(t, hint ? hint->cell : nullptr, J, pitch, alpha, beta, coeff);
 }
 
-unsigned propload_rt_steady_velocity(const propload_rt_table* t, double pitch, double u, double v,
-                                     double w, double n, double diameter, double coeff[6]) {
+PROPLOAD_RT_ISA_CLONES unsigned propload_rt_steady_velocity(const propload_rt_table* t,
+                                                            double pitch, double u, double v,
+                                                            double w, double n, double diameter,
+                                                            double coeff[6]) {
     return velocity_lookup(t, nullptr, pitch, u, v, w, n, diameter, coeff);
 }
 
@@ -265,9 +280,10 @@ unsigned propload_rt_steady_velocity_hinted(const propload_rt_table* t, propload
     return velocity_lookup(t, hint ? hint->cell : nullptr, pitch, u, v, w, n, diameter, coeff);
 }
 
-unsigned propload_rt_steady_batch(const propload_rt_table* t, size_t n, const double* J,
-                                  const double* pitch, const double* alpha, const double* beta,
-                                  double* coeff, unsigned* flags) {
+PROPLOAD_RT_ISA_CLONES unsigned propload_rt_steady_batch(const propload_rt_table* t, size_t n,
+                                                         const double* J, const double* pitch,
+                                                         const double* alpha, const double* beta,
+                                                         double* coeff, unsigned* flags) {
     if (!J || !pitch || !alpha || !beta || !coeff) return PROPLOAD_RT_NO_TABLE;
     unsigned all = 0;
     for (size_t i = 0; i < n; ++i) {
@@ -279,10 +295,9 @@ unsigned propload_rt_steady_batch(const propload_rt_table* t, size_t n, const do
     return all;
 }
 
-unsigned propload_rt_steady_velocity_batch(const propload_rt_table* t, size_t n,
-                                           const double* pitch, const double* u, const double* v,
-                                           const double* w, const double* rev_per_s,
-                                           double diameter, double* coeff, unsigned* flags) {
+PROPLOAD_RT_ISA_CLONES unsigned propload_rt_steady_velocity_batch(
+    const propload_rt_table* t, size_t n, const double* pitch, const double* u, const double* v,
+    const double* w, const double* rev_per_s, double diameter, double* coeff, unsigned* flags) {
     if (!pitch || !u || !v || !w || !rev_per_s || !coeff) return PROPLOAD_RT_NO_TABLE;
     unsigned all = 0;
     const LookupTable* table = t ? t->set.get(TableKind::steady) : nullptr; // taken once
@@ -290,8 +305,8 @@ unsigned propload_rt_steady_velocity_batch(const propload_rt_table* t, size_t n,
         double* c = coeff + 6 * i;
         unsigned f = PROPLOAD_RT_NO_TABLE;
         if (table)
-            f = velocity_lookup_in(t, *table, nullptr, pitch[i], u[i], v[i], w[i], rev_per_s[i],
-                                   diameter, c);
+            f = batch_velocity_lookup(t, *table, pitch[i], u[i], v[i], w[i], rev_per_s[i], diameter,
+                                      c);
         else
             fill_nan(c, 6);
         if (flags) flags[i] = f;
@@ -316,10 +331,10 @@ unsigned propload_rt_unsteady(const propload_rt_table* t, int wrt, double J, dou
     return flags;
 }
 
-unsigned propload_rt_unsteady_derivatives(const propload_rt_table* t, double J, double pitch,
-                                          double alpha, double beta, double freq,
-                                          double d_alpha_re[6], double d_alpha_im[6],
-                                          double d_beta_re[6], double d_beta_im[6]) {
+PROPLOAD_RT_ISA_CLONES unsigned
+propload_rt_unsteady_derivatives(const propload_rt_table* t, double J, double pitch, double alpha,
+                                 double beta, double freq, double d_alpha_re[6],
+                                 double d_alpha_im[6], double d_beta_re[6], double d_beta_im[6]) {
     double both[2][12];
     const unsigned flags = unsteady_lookup(t, J, pitch, alpha, beta, freq, both[0], both[1]);
     copy_split(both[0], d_alpha_re, d_alpha_im);
