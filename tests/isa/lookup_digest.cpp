@@ -23,8 +23,14 @@ struct Digest {
         for (std::size_t i = 0; i < size; ++i)
             state = (state ^ bytes[i]) * 1099511628211ull;
     }
+    // Every NaN as one: which operand's NaN an operation passes on may differ between
+    // instruction sets (and between optimisation levels), and a NaN is all a lookup promises.
     void add(const double* values, std::size_t count) {
-        add_bytes(values, count * sizeof(double));
+        for (std::size_t i = 0; i < count; ++i) {
+            const double value =
+                std::isnan(values[i]) ? std::numeric_limits<double>::quiet_NaN() : values[i];
+            add_bytes(&value, sizeof value);
+        }
     }
     void add(unsigned flags) { add_bytes(&flags, sizeof flags); }
 };
