@@ -32,6 +32,7 @@ GridAxis::GridAxis(std::vector<double> breakpoints) : breakpoints_(std::move(bre
         cells_.push_back(
             {breakpoints_[i], breakpoints_[i + 1], 1.0 / (breakpoints_[i + 1] - breakpoints_[i])});
     if (n < 2) return;
+    last_cell_ = static_cast<unsigned>(cells_.size() - 1);
     inside_low_ = breakpoints_.front();
     inside_high_ = breakpoints_.back();
     const double span = breakpoints_.back() - breakpoints_.front();
@@ -71,13 +72,12 @@ CellPosition GridAxis::locate_outside(double x, bool extrapolate, unsigned* hint
     if (x != x) return {0, x, 4u}; // NaN
     if (breakpoints_.size() == 1)
         return {0, 0.0, x < breakpoints_[0] ? 1u : x > breakpoints_[0] ? 2u : 0u};
-    const unsigned last_cell = static_cast<unsigned>(cells_.size() - 1);
     if (x == breakpoints_.back()) { // the last breakpoint: its value bit for bit
-        if (hint) *hint = last_cell;
-        return {last_cell, 1.0, 0u};
+        if (hint) *hint = last_cell_;
+        return {last_cell_, 1.0, 0u};
     }
     const bool below = x < breakpoints_.front();
-    const unsigned i = below ? 0u : last_cell;
+    const unsigned i = below ? 0u : last_cell_;
     if (hint) *hint = i;
     const double t = extrapolate ? (x - cells_[i].low) * cells_[i].inverse_width
                      : below     ? 0.0

@@ -62,6 +62,7 @@ class GridAxis {
         double inverse_width; // 1 / (high - low): no division in a lookup
     };
     inline unsigned bucket_of(double x) const;
+    inline unsigned search(double x) const; // the cell of x in [first, last breakpoint)
     unsigned bisect(double x, unsigned* comparisons) const;
     CellPosition locate_outside(double x, bool extrapolate, unsigned* hint) const;
     void build_index_map(std::size_t count);
@@ -72,6 +73,7 @@ class GridAxis {
     double last_bucket_ = 0.0; // the index of the last bucket
     std::vector<Bucket> buckets_;
     double inside_low_ = 1.0, inside_high_ = 0.0; // [first, last) breakpoint; empty for one
+    unsigned last_cell_ = 0;
 };
 
 // Inline: the hot path of every lookup.
@@ -87,20 +89,25 @@ unsigned GridAxis::bucket_of(double x) const {
     return static_cast<unsigned>(std::min(c, last_bucket_));
 }
 
+unsigned GridAxis::search(double x) const {
+    if (buckets_.empty()) return bisect(x, nullptr);
+    const Bucket& bucket = buckets_[bucket_of(x)];
+    return bucket.cells_before + static_cast<unsigned>(x >= bucket.breakpoint);
+}
+
 CellPosition GridAxis::locate_inside(double x, unsigned* hint) const {
     unsigned i;
-    // A time-stepping loop: the cell of the previous lookup, whose bounds load before x is
-    // known; tested in one branch, which random queries predict as failing.
-    const Cell& hinted = cells_[hint ? std::min<std::size_t>(*hint, cells_.size() - 1) : 0];
-    if (hint && ((x >= hinted.low) & (x < hinted.high))) {
-        i = static_cast<unsigned>(&hinted - cells_.data());
-    } else if (buckets_.empty()) {
-        i = bisect(x, nullptr);
+    if (hint) {
+        // A time-stepping loop: the cell of the previous lookup (clamped: the hint is the
+        // caller's memory), whose bounds load before x is known; tested in one branch, which
+        // random queries predict as failing.
+        i = std::min(*hint, last_cell_);
+        const Cell& hinted = cells_[i];
+        if (!((x >= hinted.low) & (x < hinted.high))) i = search(x);
+        *hint = i;
     } else {
-        const Bucket& bucket = buckets_[bucket_of(x)];
-        i = bucket.cells_before + static_cast<unsigned>(x >= bucket.breakpoint);
+        i = search(x);
     }
-    if (hint) *hint = i;
     // Below the last breakpoint: t < 1 but for round-off, and exactly 0 at a breakpoint, so
     // that a node's value comes back bit for bit.
     const Cell& cell = cells_[i];
