@@ -274,9 +274,10 @@ PROPLOAD_RT_ISA_CLONES unsigned propload_rt_steady_velocity(const propload_rt_ta
     return velocity_lookup(t, nullptr, pitch, u, v, w, n, diameter, coeff);
 }
 
-unsigned propload_rt_steady_velocity_hinted(const propload_rt_table* t, propload_rt_hint* hint,
-                                            double pitch, double u, double v, double w, double n,
-                                            double diameter, double coeff[6]) {
+PROPLOAD_RT_ISA_CLONES unsigned
+propload_rt_steady_velocity_hinted(const propload_rt_table* t, propload_rt_hint* hint, double pitch,
+                                   double u, double v, double w, double n, double diameter,
+                                   double coeff[6]) {
     return velocity_lookup(t, hint ? hint->cell : nullptr, pitch, u, v, w, n, diameter, coeff);
 }
 
