@@ -103,34 +103,59 @@ template <std::size_t D>
     return flags;
 }
 
+// Whether every axis holds its coordinate (the common case: no range, NaN or extrapolation
+// tests), and then the cell of x on t's axes, into p.
+template <std::size_t D>
+inline bool all_inside(const LookupTable& t, const double* x) {
+    bool inside = true;
+    for (std::size_t a = 0; a < D; ++a)
+        inside &= t.axes[a].holds(x[a]);
+    return inside;
+}
+
+template <std::size_t D>
+inline void locate_inside(const LookupTable& t, const double* x, unsigned* hints, CellPosition* p) {
+    for (std::size_t a = 0; a < D; ++a)
+        p[a] = t.axes[a].locate_inside(x[a], hints ? hints + a : nullptr);
+}
+
 // The cell of x on t's axes, into p; returns the flags (those of a NaN: nan_flags).
 template <std::size_t D>
 inline unsigned locate_cell(const LookupTable& t, const double* x, bool extrapolate,
                             unsigned* hints, CellPosition* p) {
-    bool inside = true; // the common case: no axis needs its range, NaN or extrapolation tests
-    for (std::size_t a = 0; a < D; ++a)
-        inside &= t.axes[a].holds(x[a]);
-    if (!inside) return locate_outside<D>(t, x, extrapolate, hints, p);
-    for (std::size_t a = 0; a < D; ++a)
-        p[a] = t.axes[a].locate_inside(x[a], hints ? hints + a : nullptr);
+    if (!all_inside<D>(t, x)) return locate_outside<D>(t, x, extrapolate, hints, p);
+    locate_inside<D>(t, x, hints, p);
     return 0;
 }
 
 inline constexpr unsigned nan_flags =
     PROPLOAD_RT_NAN(0) | PROPLOAD_RT_NAN(1) | PROPLOAD_RT_NAN(2) | PROPLOAD_RT_NAN(3);
 
-// The cell of x located, then blend(p, out) into its C outputs (NaN where x has a NaN).
+// locate_and_blend for a query with a coordinate outside its axis, or NaN (NaN out): out of
+// line, so that the common case stays small.
 template <std::size_t D, std::size_t C, class Blend>
-inline unsigned locate_and_blend(const LookupTable& t, const double* x, double* out,
-                                 bool extrapolate, unsigned* hints, Blend blend) {
+[[gnu::noinline]] unsigned locate_outside_and_blend(const LookupTable& t, const double* x,
+                                                    double* out, bool extrapolate, unsigned* hints,
+                                                    Blend blend) {
     CellPosition p[D];
-    const unsigned flags = locate_cell<D>(t, x, extrapolate, hints, p);
+    const unsigned flags = locate_outside<D>(t, x, extrapolate, hints, p);
     if (flags & nan_flags) {
         for (std::size_t c = 0; c < C; ++c)
             out[c] = std::numeric_limits<double>::quiet_NaN();
         return flags;
     }
     return flags | blend(p, out);
+}
+
+// The cell of x located, then blend(p, out) into its C outputs.
+template <std::size_t D, std::size_t C, class Blend>
+inline unsigned locate_and_blend(const LookupTable& t, const double* x, double* out,
+                                 bool extrapolate, unsigned* hints, Blend blend) {
+    if (!all_inside<D>(t, x))
+        return locate_outside_and_blend<D, C>(t, x, out, extrapolate, hints, blend);
+    CellPosition p[D];
+    locate_inside<D>(t, x, hints, p);
+    return blend(p, out);
 }
 
 // All C components of t at x.
