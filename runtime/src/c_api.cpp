@@ -150,8 +150,10 @@ void copy_split(const double* interleaved, double* re, double* im) {
 // The derivatives at (J, pitch, alpha, beta, freq) into interleaved re/im arrays: d_alpha and
 // d_beta, either of which may be null (not wanted). A reference table whose weight is zero in
 // every wanted output is not looked up (at beta = 0, d/dalpha needs only the reference d/dalpha).
-unsigned unsteady_lookup(const propload_rt_table* t, double J, double pitch, double alpha,
-                         double beta, double freq, double* d_alpha, double* d_beta) {
+[[gnu::always_inline]] inline unsigned unsteady_lookup(const propload_rt_table* t, double J,
+                                                       double pitch, double alpha, double beta,
+                                                       double freq, double* d_alpha,
+                                                       double* d_beta) {
     const LookupTable* tables[2] = {t ? t->set.get(TableKind::d_alpha) : nullptr,
                                     t ? t->set.get(TableKind::d_beta) : nullptr};
     if (!tables[0] || !tables[1] || (!cross_flow(t) && beta != 0.0)) {
@@ -316,8 +318,9 @@ PROPLOAD_RT_ISA_CLONES unsigned propload_rt_steady_velocity_batch(
     return all;
 }
 
-unsigned propload_rt_unsteady(const propload_rt_table* t, int wrt, double J, double pitch,
-                              double alpha, double freq, double re[6], double im[6]) {
+PROPLOAD_RT_ISA_CLONES unsigned propload_rt_unsteady(const propload_rt_table* t, int wrt, double J,
+                                                     double pitch, double alpha, double freq,
+                                                     double re[6], double im[6]) {
     if (!re || !im || (wrt != PROPLOAD_RT_WRT_ALPHA && wrt != PROPLOAD_RT_WRT_BETA)) {
         if (re) fill_nan(re, 6);
         if (im) fill_nan(im, 6);

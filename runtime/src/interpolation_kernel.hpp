@@ -2,8 +2,9 @@
 // Multilinear interpolation in a LookupTable for fixed dimension and component counts: one cell
 // search per axis, then (1 - u) a + u b along each axis in turn, unrolled at compile time: exact
 // at the nodes (a at u = 0, b at u = 1: a node's value comes back bit for bit).
-// Inline, so that the C API's lookups compile into one function with the kernel and a batch
-// loop keeps the table's constants in registers. No allocation, no exceptions.
+// Always inline, so that the C API's lookups compile into one function with the kernel (in each
+// of its instruction-set clones, isa_clones.hpp, whatever the compiler's inlining budget) and a
+// batch loop keeps the table's constants in registers. No allocation, no exceptions.
 #include "../include/propload/runtime.h"
 #include "lookup_table.hpp"
 
@@ -31,7 +32,8 @@ inline bool corner_flagged(const LookupTable& t, std::size_t base, const std::si
 
 // The values at the cell's corners on axes A.. D-1 (those before A fixed by v), blended.
 template <std::size_t A, std::size_t D, std::size_t C>
-inline void blend_from(const double* v, const std::size_t* offset, const double* u, double* out) {
+[[gnu::always_inline]] inline void blend_from(const double* v, const std::size_t* offset,
+                                              const double* u, double* out) {
     if constexpr (A + 1 == D) { // the last axis straight from the table, no copy
         const double* upper = v + offset[A];
         for (std::size_t c = 0; c < C; ++c)
@@ -48,7 +50,8 @@ inline void blend_from(const double* v, const std::size_t* offset, const double*
 // The cell's corners blended (the C values stored per point), and whether one of non-zero
 // weight is flagged.
 template <std::size_t D, std::size_t C>
-inline unsigned blend_cell(const LookupTable& t, const CellPosition* p, double* out) {
+[[gnu::always_inline]] inline unsigned blend_cell(const LookupTable& t, const CellPosition* p,
+                                                  double* out) {
     std::size_t base = 0, offset[D];
     double u[D];
     for (std::size_t a = 0; a < D; ++a) {
@@ -66,7 +69,8 @@ inline unsigned blend_cell(const LookupTable& t, const CellPosition* p, double* 
 // The cell blended into all C components of the table, of which S are stored (the others are
 // zero at every point, LookupTable::prepare).
 template <std::size_t D, std::size_t S, std::size_t C>
-inline unsigned blend_stored(const LookupTable& t, const CellPosition* p, double* out) {
+[[gnu::always_inline]] inline unsigned blend_stored(const LookupTable& t, const CellPosition* p,
+                                                    double* out) {
     if constexpr (S == C) {
         return blend_cell<D, C>(t, p, out);
     } else {
@@ -82,7 +86,8 @@ inline unsigned blend_stored(const LookupTable& t, const CellPosition* p, double
 
 // blend_stored for the count t stores (one predictable branch): the counts prepare() compacts to.
 template <std::size_t D, std::size_t C>
-inline unsigned blend_components(const LookupTable& t, const CellPosition* p, double* out) {
+[[gnu::always_inline]] inline unsigned blend_components(const LookupTable& t, const CellPosition* p,
+                                                        double* out) {
     if (t.stored_components == 4) return blend_stored<D, 4, C>(t, p, out);
     if constexpr (C == 12) {
         if (t.stored_components == 8) return blend_stored<D, 8, C>(t, p, out);
@@ -106,7 +111,7 @@ template <std::size_t D>
 // Whether every axis holds its coordinate (the common case: no range, NaN or extrapolation
 // tests), and then the cell of x on t's axes, into p.
 template <std::size_t D>
-inline bool all_inside(const LookupTable& t, const double* x) {
+[[gnu::always_inline]] inline bool all_inside(const LookupTable& t, const double* x) {
     bool inside = true;
     for (std::size_t a = 0; a < D; ++a)
         inside &= t.axes[a].holds(x[a]);
@@ -114,15 +119,17 @@ inline bool all_inside(const LookupTable& t, const double* x) {
 }
 
 template <std::size_t D>
-inline void locate_inside(const LookupTable& t, const double* x, unsigned* hints, CellPosition* p) {
+[[gnu::always_inline]] inline void locate_inside(const LookupTable& t, const double* x,
+                                                 unsigned* hints, CellPosition* p) {
     for (std::size_t a = 0; a < D; ++a)
         p[a] = t.axes[a].locate_inside(x[a], hints ? hints + a : nullptr);
 }
 
 // The cell of x on t's axes, into p; returns the flags (those of a NaN: nan_flags).
 template <std::size_t D>
-inline unsigned locate_cell(const LookupTable& t, const double* x, bool extrapolate,
-                            unsigned* hints, CellPosition* p) {
+[[gnu::always_inline]] inline unsigned locate_cell(const LookupTable& t, const double* x,
+                                                   bool extrapolate, unsigned* hints,
+                                                   CellPosition* p) {
     if (!all_inside<D>(t, x)) return locate_outside<D>(t, x, extrapolate, hints, p);
     locate_inside<D>(t, x, hints, p);
     return 0;
@@ -149,8 +156,9 @@ template <std::size_t D, std::size_t C, class Blend>
 
 // The cell of x located, then blend(p, out) into its C outputs.
 template <std::size_t D, std::size_t C, class Blend>
-inline unsigned locate_and_blend(const LookupTable& t, const double* x, double* out,
-                                 bool extrapolate, unsigned* hints, Blend blend) {
+[[gnu::always_inline]] inline unsigned locate_and_blend(const LookupTable& t, const double* x,
+                                                        double* out, bool extrapolate,
+                                                        unsigned* hints, Blend blend) {
     if (!all_inside<D>(t, x))
         return locate_outside_and_blend<D, C>(t, x, out, extrapolate, hints, blend);
     CellPosition p[D];
@@ -160,8 +168,8 @@ inline unsigned locate_and_blend(const LookupTable& t, const double* x, double* 
 
 // All C components of t at x.
 template <std::size_t D, std::size_t C>
-inline unsigned interpolate(const LookupTable& t, const double* x, double* out, bool extrapolate,
-                            unsigned* hints) {
+[[gnu::always_inline]] inline unsigned interpolate(const LookupTable& t, const double* x,
+                                                   double* out, bool extrapolate, unsigned* hints) {
     return locate_and_blend<D, C>(
         t, x, out, extrapolate, hints,
         [&t](const CellPosition* p, double* o) { return blend_components<D, C>(t, p, o); });
@@ -169,8 +177,9 @@ inline unsigned interpolate(const LookupTable& t, const double* x, double* out, 
 
 // The S stored components of t at x, in their stored order (precondition: t stores S).
 template <std::size_t D, std::size_t S>
-inline unsigned interpolate_stored(const LookupTable& t, const double* x, double* stored,
-                                   bool extrapolate, unsigned* hints) {
+[[gnu::always_inline]] inline unsigned interpolate_stored(const LookupTable& t, const double* x,
+                                                          double* stored, bool extrapolate,
+                                                          unsigned* hints) {
     return locate_and_blend<D, S>(
         t, x, stored, extrapolate, hints,
         [&t](const CellPosition* p, double* o) { return blend_cell<D, S>(t, p, o); });

@@ -18,7 +18,7 @@ struct SinCos {
     double sin, cos;
 };
 
-inline SinCos sin_cos(double x) {
+[[gnu::always_inline]] inline SinCos sin_cos(double x) {
     if (!(std::abs(x) <= 1e5)) return {std::sin(x), std::cos(x)};
     if (x == 0.0) return {x, 1.0}; // the sign of zero kept
     constexpr double two_over_pi = 0.63661977236758134308;

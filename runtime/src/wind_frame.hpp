@@ -4,7 +4,8 @@
 // w^2)/(nD), and the direction of the cross-flow in the disk plane only turns the four in-plane
 // components about x. A version 2 table holds them in its reference frame, where the cross-flow
 // wind runs along +z (alpha = theta, beta = 0); these functions take a query there and bring
-// the result back. Inline: the hot path of every lookup. No trigonometry on the velocity path.
+// the result back. Always inline: the hot path of every lookup. No trigonometry on the velocity
+// path.
 #include "sin_cos.hpp"
 
 #include <algorithm>
@@ -22,7 +23,8 @@ struct WindDirection {
 // (u, v, w): the propeller's velocity through the air in axes x forward along the shaft, y
 // right, z down (a simulator's body axes); inverse_nd = 1 / (n D). The relative wind in the
 // propeller axes of the thesis (y left, z up) is then (-u, v, w): y and z change sign twice.
-inline WindDirection wind_of_velocity(double u, double v, double w, double inverse_nd) {
+[[gnu::always_inline]] inline WindDirection wind_of_velocity(double u, double v, double w,
+                                                             double inverse_nd) {
     WindDirection d;
     d.j_axial = u * inverse_nd;
     // J_cross >= 0: a negative n D turns the direction of the cross-flow instead.
@@ -52,7 +54,7 @@ inline WindDirection wind_of_velocity(double u, double v, double w, double inver
 
 // From the angles: (u, v, w) = J (cos(alpha) cos(beta), sin(beta), cos(beta) sin(alpha)), the
 // relative wind of eqs. 2.10-2.12 with n D = 1.
-inline WindDirection wind_of_angles(double J, double alpha, double beta) {
+[[gnu::always_inline]] inline WindDirection wind_of_angles(double J, double alpha, double beta) {
     const SinCos a = sin_cos(alpha), b = sin_cos(beta);
     return wind_of_velocity(J * b.cos * a.cos, J * b.sin, J * b.cos * a.sin, 1.0);
 }
@@ -60,8 +62,9 @@ inline WindDirection wind_of_angles(double J, double alpha, double beta) {
 // Turns the six components (CFx CFy CFz CMx CMy CMz, each `stride` doubles apart; the unsteady
 // tables interleave re and im) from the reference frame to the wind's: the rotation about x
 // that takes +z to (ey, ez).
-inline void rotate_from_reference(const double* reference, const WindDirection& d, double* out,
-                                  std::size_t stride = 1) {
+[[gnu::always_inline]] inline void rotate_from_reference(const double* reference,
+                                                         const WindDirection& d, double* out,
+                                                         std::size_t stride = 1) {
     for (std::size_t pair = 0; pair < 2; ++pair) {
         const std::size_t x = 3 * pair * stride, y = x + stride, z = y + stride;
         const double ry = reference[y], rz = reference[z];
@@ -74,8 +77,8 @@ inline void rotate_from_reference(const double* reference, const WindDirection& 
 // The same for a reference whose CFy and CMy are zero (a steady table of format 2, which stores
 // CFx CFz CMx CMz: LookupTable::stores_mirror_plane_components): the rotation of (0, rz) is
 // (rz ey, rz ez).
-inline void rotate_mirror_plane_from_reference(const double* stored, const WindDirection& d,
-                                               double* out) {
+[[gnu::always_inline]] inline void
+rotate_mirror_plane_from_reference(const double* stored, const WindDirection& d, double* out) {
     out[0] = stored[0];
     out[1] = stored[1] * d.ey;
     out[2] = stored[1] * d.ez;
@@ -95,7 +98,7 @@ struct AngleChain {
     double alpha_theta = 1.0, alpha_psi = 0.0, beta_theta = 0.0, beta_psi = 1.0;
 };
 
-inline AngleChain angle_chain(double J, double alpha, double beta) {
+[[gnu::always_inline]] inline AngleChain angle_chain(double J, double alpha, double beta) {
     const SinCos a = sin_cos(alpha), b = sin_cos(beta);
     const double ca = a.cos, sa = a.sin, cb = b.cos, sb = b.sin;
     AngleChain c;
