@@ -10,6 +10,9 @@ add_library(propload_rt_core OBJECT src/grid_axis.cpp src/lookup_table.cpp src/t
 # The C ABI apart: its lookups are compiled for baseline x86-64 and for AVX2 (src/isa_clones.hpp),
 # and the tests build it once more with the baseline only, to compare the two bit for bit.
 add_library(propload_rt_c_api OBJECT src/c_api.cpp)
+# No contraction into fused multiply-adds, whatever the compiler's default (clang's is on): the
+# clones' arithmetic is the baseline's, operation for operation.
+target_compile_options(propload_rt_c_api PRIVATE -ffp-contract=off)
 foreach(part propload_rt_core propload_rt_c_api)
   set_target_properties(${part} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_include_directories(${part} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -242,6 +242,7 @@ propload_cli(export_jsbsim_sense 2 "--sense must be 1 or -1" export --format jsb
 find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(propload_rt_c_api_baseline OBJECT ${PROJECT_SOURCE_DIR}/runtime/src/c_api.cpp)
 target_compile_definitions(propload_rt_c_api_baseline PRIVATE PROPLOAD_RT_NO_ISA_CLONES)
+target_compile_options(propload_rt_c_api_baseline PRIVATE -ffp-contract=off)
 target_include_directories(propload_rt_c_api_baseline PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
 add_library(propload_rt_baseline_isa STATIC $<TARGET_OBJECTS:propload_rt_core> $<TARGET_OBJECTS:propload_rt_c_api_baseline>
                                             $<TARGET_OBJECTS:propload_rt_hdf5_loader>)
