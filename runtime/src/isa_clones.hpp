@@ -11,8 +11,10 @@
 // elsewhere.
 #include <cstddef> // defines __GLIBC__ on glibc
 
+// GCC only: clang 14 names the dispatcher of an external function "<name>.ifunc", leaving callers
+// elsewhere without a definition of <name>.
 #if defined(__x86_64__) && defined(__ELF__) && defined(__GLIBC__) && defined(__has_attribute) &&   \
-    !defined(PROPLOAD_RT_NO_ISA_CLONES)
+    !defined(__clang__) && !defined(PROPLOAD_RT_NO_ISA_CLONES)
 #if __has_attribute(target_clones)
 #define PROPLOAD_RT_ISA_CLONES [[gnu::target_clones("avx2", "default")]]
 #define PROPLOAD_RT_OUT_OF_LINE PROPLOAD_RT_ISA_CLONES
