@@ -443,7 +443,7 @@ int main(int argc, char** argv) {
             "\"generate_points_per_s_2_threads\": %.2f, "
             "\"unsteady_table_rel_rms_error_random\": %.4g, "
             "\"unsteady_table_rel_max_error_random\": %.4g, \"unsteady_table_error_points\": %d, "
-            "\"machine\": \"%s, %u cores\", \"table\": "
+            "\"machine\": \"%s, %u cores\", \"runtime_instruction_set\": \"%s\", \"table\": "
             "\"%s\", \"case\": \"%s\", \"sections_per_unsteady_evaluation_tol_1e4\": %ld",
             steady_lookup * 1e9, steady_lookup_angles * 1e9, hinted * 1e9, unsteady_lookup * 1e9,
             unsteady_both * 1e9, v2 ? 2 : 1, attached_rms_worst, attached_max_worst, table_points,
@@ -453,13 +453,14 @@ int main(int argc, char** argv) {
             attached_rms_worst, attached_max_worst, stalled_rms_worst, attached_errors.n,
             stalled_errors.n, timed.sections_inclined, generate_1, generate_2,
             unsteady_error.worst_rms, unsteady_error.worst_max, unsteady_error.points,
-            cpu_model().c_str(), std::thread::hardware_concurrency(), table_path.c_str(),
-            case_path.c_str(), timed.sections_unsteady_1e4);
+            cpu_model().c_str(), std::thread::hardware_concurrency(), propload_rt_instruction_set(),
+            table_path.c_str(), case_path.c_str(), timed.sections_unsteady_1e4);
         if (smooth) print_smooth_polar(*smooth, smooth_path, true);
         std::printf("}\n");
     } else {
-        std::printf("machine: %s, %u cores\ntable: %s\n", cpu_model().c_str(),
-                    std::thread::hardware_concurrency(), table_path.c_str());
+        std::printf("machine: %s, %u cores; lookups run with %s\ntable: %s\n", cpu_model().c_str(),
+                    std::thread::hardware_concurrency(), propload_rt_instruction_set(),
+                    table_path.c_str());
         std::printf("table: format version %d, %zu steady points, %lld bytes\n", v2 ? 2 : 1,
                     table_points, table_bytes);
         std::printf("steady lookup, velocity, random   %10.1f ns (median)\n", steady_lookup * 1e9);

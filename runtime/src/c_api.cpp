@@ -350,6 +350,15 @@ int propload_rt_format_version(const propload_rt_table* t) {
     return t ? static_cast<int>(t->set.frame) : 0;
 }
 
+const char* propload_rt_instruction_set(void) {
+#ifdef PROPLOAD_RT_HAS_ISA_CLONES
+    // The test of the clones' resolvers (libgcc's, which includes the OS's support of AVX state).
+    return __builtin_cpu_supports("avx2") ? "avx2" : "baseline";
+#else
+    return "baseline";
+#endif
+}
+
 size_t propload_rt_axis(const propload_rt_table* t, int table, int axis, double* values,
                         size_t capacity) {
     if (!t || table < 0 || table >= 3 || axis < 0 || axis >= 4) return 0;

@@ -8,7 +8,7 @@
 // empty and the one baseline function remains.
 // PROPLOAD_RT_OUT_OF_LINE: a helper kept out of line, so that its caller's loop stays small;
 // cloned where PROPLOAD_RT_ISA_CLONES is (a cloned function is never inlined), [[gnu::noinline]]
-// elsewhere.
+// elsewhere. PROPLOAD_RT_HAS_ISA_CLONES: defined where the clones are.
 #include <cstddef> // defines __GLIBC__ on glibc
 
 // GCC only: clang 14 names the dispatcher of an external function "<name>.ifunc", leaving callers
@@ -18,6 +18,7 @@
 #if __has_attribute(target_clones)
 #define PROPLOAD_RT_ISA_CLONES [[gnu::target_clones("avx2", "default")]]
 #define PROPLOAD_RT_OUT_OF_LINE PROPLOAD_RT_ISA_CLONES
+#define PROPLOAD_RT_HAS_ISA_CLONES 1
 #endif
 #endif
 #ifndef PROPLOAD_RT_ISA_CLONES

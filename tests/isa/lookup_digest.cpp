@@ -71,18 +71,23 @@ Queries make_queries(const propload_rt_table* t, std::size_t count) {
         const double s = static_cast<double>(k) / static_cast<double>(count / 2);
         double J, alpha, beta;
         if (cross_flow) { // J and the direction over the sphere
-            const double ja = smooth ? first.low + (first.high - first.low) * s : coordinate(rng, first);
-            const double jc = smooth ? third.high * 0.5 * (1 + std::sin(7 * s)) : coordinate(rng, third);
+            const double ja =
+                smooth ? first.low + (first.high - first.low) * s : coordinate(rng, first);
+            const double jc =
+                smooth ? third.high * 0.5 * (1 + std::sin(7 * s)) : coordinate(rng, third);
             J = std::hypot(ja, jc);
-            alpha = smooth ? 3 * std::sin(5 * s) : std::uniform_real_distribution<double>(-3.2, 3.2)(rng);
-            beta = smooth ? 0.7 * std::sin(3 * s) : std::uniform_real_distribution<double>(-1.6, 1.6)(rng);
+            alpha = smooth ? 3 * std::sin(5 * s)
+                           : std::uniform_real_distribution<double>(-3.2, 3.2)(rng);
+            beta = smooth ? 0.7 * std::sin(3 * s)
+                          : std::uniform_real_distribution<double>(-1.6, 1.6)(rng);
         } else {
             J = smooth ? first.low + (first.high - first.low) * s : coordinate(rng, first);
             alpha = smooth ? third.low + (third.high - third.low) * s : coordinate(rng, third);
             beta = smooth ? 0.0 : coordinate(rng, axis_range(t, 0, 3));
         }
         q.J.push_back(J);
-        q.pitch.push_back(smooth ? pitch.low + (pitch.high - pitch.low) * s : coordinate(rng, pitch));
+        q.pitch.push_back(smooth ? pitch.low + (pitch.high - pitch.low) * s
+                                 : coordinate(rng, pitch));
         q.alpha.push_back(alpha);
         q.beta.push_back(beta);
         q.freq.push_back(smooth ? freq.low + (freq.high - freq.low) * s : coordinate(rng, freq));
@@ -159,9 +164,7 @@ void digest_table(const char* path, const propload_rt_table* t) {
 } // namespace
 
 int main(int argc, char** argv) {
-#if defined(__x86_64__)
-    std::fprintf(stderr, "this CPU %s AVX2\n", __builtin_cpu_supports("avx2") ? "has" : "lacks");
-#endif
+    std::fprintf(stderr, "lookups run with %s\n", propload_rt_instruction_set());
     for (int i = 1; i < argc; ++i) {
         propload_rt_table* t = nullptr;
         char err[512];

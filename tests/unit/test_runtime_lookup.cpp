@@ -10,8 +10,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <optional>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -144,6 +146,22 @@ BOOST_AUTO_TEST_CASE(nan_in_gives_nan_out_flagged) {
     BOOST_TEST(flags == PROPLOAD_RT_NAN(PROPLOAD_RT_AXIS_PITCH));
     for (const double v : c)
         BOOST_TEST(std::isnan(v));
+}
+
+// The instruction set named is one the CPU has, by its own flags in /proc/cpuinfo (where there
+// is one): "avx2" only on a CPU that lists avx2.
+BOOST_AUTO_TEST_CASE(instruction_set_is_one_the_cpu_has) {
+    const std::string named = propload_rt_instruction_set();
+    BOOST_TEST((named == "avx2" || named == "baseline"));
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(cpuinfo, line)) {
+        if (line.rfind("flags", 0) != 0) continue;
+        const bool listed = (line + " ").find(" avx2 ") != std::string::npos;
+        BOOST_TEST_MESSAGE("lookups run with " << named << "; the CPU lists avx2: " << listed);
+        if (!listed) BOOST_TEST(named == "baseline");
+        break;
+    }
 }
 
 BOOST_AUTO_TEST_CASE(hints_batch_axes_and_dimensional_helpers) {

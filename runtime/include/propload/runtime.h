@@ -64,6 +64,10 @@ int propload_rt_open_memory(const void* data, size_t size, unsigned options,
 void propload_rt_close(propload_rt_table* t);
 /* The table's format version: 2 (every inflow direction), 1 (alpha, beta grid), 0 for NULL. */
 int propload_rt_format_version(const propload_rt_table* t);
+/* The instruction set the lookups run with on this CPU: "avx2" (their AVX2 clones, chosen at
+ * load time) or "baseline" (x86-64 without extensions, or a build without the clones). Both give
+ * the same results bit for bit; for a log, or to compare timings between machines. */
+const char* propload_rt_instruction_set(void);
 
 /* Any alpha and beta of either sign (version 2 tables: every direction up to the table's
  * largest incidence theta). */
