@@ -4,6 +4,7 @@
 #include "inflow_field.hpp"
 #include "theodorsen.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <initializer_list>
@@ -15,6 +16,13 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 using Complex = std::complex<double>;
+
+// a b without the library's recovery of an infinite product from NaN parts (C99 Annex G): the
+// factors here are finite, and the test for NaN would be most of the product's cost. The same
+// operations, so the same bits, as the library's for finite factors.
+Complex product(const Complex& a, const Complex& b) {
+    return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
 
 // The inflow derivatives of the azimuths that share one section's solution, projected as the
 // loads are (eq. 2.69, axes of propeller.hpp): per component j, the sums over those azimuths of
@@ -39,17 +47,22 @@ struct FrequencyResponse {
     bool loaded;
     Complex ct_axial, ct_tangential, cq_axial, cq_tangential;
 
-    // The six elemental load derivatives summed over the azimuths of `inflow`: CFx, CMy and CMz
-    // project dCT, CFy, CFz and CMx project dCQ.
-    LoadVector<Complex> load_derivative(const ProjectedInflow& inflow) const {
-        if (!loaded) return {};
-        LoadVector<Complex> d;
-        for (std::size_t j = 0; j < load_component_count; ++j) {
-            const bool thrust = j == 0 || j >= 4;
-            d[j] = (thrust ? ct_axial : cq_axial) * inflow.axial[j] +
-                   (thrust ? ct_tangential : cq_tangential) * inflow.tangential[j];
+    // The six elemental load derivatives summed over the azimuths of `inflow`, into out[0..5]:
+    // CFx, CMy and CMz project dCT, CFy, CFz and CMx project dCQ.
+    void load_derivative(const ProjectedInflow& inflow, Complex* out) const {
+        if (!loaded) {
+            std::fill_n(out, load_component_count, Complex{});
+            return;
         }
-        return d;
+        const auto projected = [&](std::size_t j, const Complex& axial, const Complex& tangential) {
+            out[j] = axial * inflow.axial[j] + tangential * inflow.tangential[j];
+        };
+        projected(0, ct_axial, ct_tangential);
+        projected(1, cq_axial, cq_tangential);
+        projected(2, cq_axial, cq_tangential);
+        projected(3, cq_axial, cq_tangential);
+        projected(4, ct_axial, ct_tangential);
+        projected(5, ct_axial, ct_tangential);
     }
 };
 
@@ -127,15 +140,15 @@ class SectionLinearisation {
         // eq. 2.79 with freq = f/n
         const Complex f = oscillating_normal_force_factor(
             freq * reduced_frequency_per_freq_, log_freq + log_reduced_frequency_per_freq_);
-        const Complex f_squared = f * f;
+        const Complex f_squared = product(f, f);
         // 1 / det as conj(det) / |det|^2: det is bounded and non-zero at a solved section, so
         // the scaling and the infinity tests of the library's complex division are not needed.
         const Complex det = determinant_.at(f, f_squared);
         const Complex inverse_det = std::conj(det) / std::norm(det);
-        return {true, thrust_[0].at(f, f_squared) * inverse_det,
-                thrust_[1].at(f, f_squared) * inverse_det,
-                torque_[0].at(f, f_squared) * inverse_det,
-                torque_[1].at(f, f_squared) * inverse_det};
+        return {true, product(thrust_[0].at(f, f_squared), inverse_det),
+                product(thrust_[1].at(f, f_squared), inverse_det),
+                product(torque_[0].at(f, f_squared), inverse_det),
+                product(torque_[1].at(f, f_squared), inverse_det)};
     }
 
   private:
@@ -193,10 +206,10 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
                                                            : inflow_field.derivative_wrt_beta(s, c),
                            x, s, c);
             }
-            for (std::size_t f = 0; f < nf; ++f) {
-                const auto d = per_frequency[f].load_derivative(inflow);
-                for (std::size_t j = 0; j < load_component_count; ++j)
-                    values[a * per_angle + f * load_component_count + j] = d[j];
+            Complex* out = values.data() + a * per_angle; // [frequency][component]
+            for (const FrequencyResponse& response : per_frequency) {
+                response.load_derivative(inflow, out);
+                out += load_component_count;
             }
         }
         return values;
