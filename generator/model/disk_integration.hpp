@@ -145,9 +145,9 @@ Vec simpson_refine(F& f, double a, double b, const Vec& fa, const Vec& fm, const
     const double m = 0.5 * (a + b), h = b - a;
     const auto fl = f(0.5 * (a + m));
     const auto fr = f(0.5 * (m + b));
-    const auto left = (h / 12.0) * (fa + (4.0 * fl + fm)); // eq. 3.5 on each half
-    const auto right = (h / 12.0) * (fm + (4.0 * fr + fb));
-    const auto sum = left + right;
+    const auto left = simpson_panel(h / 12.0, fa, fl, fm); // eq. 3.5 on each half
+    const auto right = simpson_panel(h / 12.0, fm, fr, fb);
+    const auto sum = sum_of(left, right);
     if (accepted(whole, sum, h / length, l1, tolerance, 15.0)) return sum; // eq. 3.9
     if (depth >= max_depth) {
         for (std::size_t j = 0; j < sum.size(); ++j)
@@ -169,7 +169,7 @@ Vec simpson_from_nodes(F& f, double a, double b, const std::vector<Vec>& nodes, 
     Vec total = zero_like(nodes[0]);
     auto l1 = magnitude(total);
     for (int p = 0; p < panels; ++p) {
-        panel_sums[p] = (h / 6.0) * (nodes[2 * p] + (4.0 * nodes[2 * p + 1] + nodes[2 * p + 2]));
+        panel_sums[p] = simpson_panel(h / 6.0, nodes[2 * p], nodes[2 * p + 1], nodes[2 * p + 2]);
         total += panel_sums[p];
         add_magnitude(l1, h / 6.0, nodes[2 * p]);
         add_magnitude(l1, 4.0 * h / 6.0, nodes[2 * p + 1]);

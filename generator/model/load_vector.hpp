@@ -103,6 +103,25 @@ std::vector<Scalar> zero_like(const std::vector<Scalar>& a) {
     return std::vector<Scalar>(a.size());
 }
 
+// w (a + (4 b + c)), component by component, as one new vector: Simpson's rule on a panel
+// (eq. 3.5) with the operations of the expression, so the same bits, without its temporaries.
+template <class Vec>
+Vec simpson_panel(double w, const Vec& a, const Vec& b, const Vec& c) {
+    Vec r = b;
+    for (std::size_t j = 0; j < r.size(); ++j)
+        r[j] = w * (a[j] + (4.0 * b[j] + c[j]));
+    return r;
+}
+
+// a + b, component by component, as one new vector.
+template <class Vec>
+Vec sum_of(const Vec& a, const Vec& b) {
+    Vec r = a;
+    for (std::size_t j = 0; j < r.size(); ++j)
+        r[j] += b[j];
+    return r;
+}
+
 // a += w b, component by component, without a temporary.
 template <class Vec>
 void add_scaled(Vec& a, double w, const Vec& b) {
