@@ -128,12 +128,16 @@ Magnitudes with_floor(Magnitudes l1) {
     return l1;
 }
 
+// Whether the finer estimate left + right (summed as sum_of does) is within the tolerance of
+// coarse, without forming the sum: a panel that is refined further never needs it.
 template <class Vec, class Magnitudes>
-bool accepted(const Vec& coarse, const Vec& fine, double budget_fraction, const Magnitudes& l1,
-              double tolerance, double divisor) {
+bool accepted(const Vec& coarse, const Vec& left, const Vec& right, double budget_fraction,
+              const Magnitudes& l1, double tolerance, double divisor) {
     for (std::size_t j = 0; j < coarse.size(); ++j) {
         const double allowed = tolerance * budget_fraction * l1[j];
-        if (magnitude_of(fine[j] - coarse[j]) / divisor > allowed) return false;
+        auto fine = left[j];
+        fine += right[j];
+        if (magnitude_of(fine - coarse[j]) / divisor > allowed) return false;
     }
     return true;
 }
@@ -147,9 +151,10 @@ Vec simpson_refine(F& f, double a, double b, const Vec& fa, const Vec& fm, const
     const auto fr = f(0.5 * (m + b));
     const auto left = simpson_panel(h / 12.0, fa, fl, fm); // eq. 3.5 on each half
     const auto right = simpson_panel(h / 12.0, fm, fr, fb);
-    const auto sum = sum_of(left, right);
-    if (accepted(whole, sum, h / length, l1, tolerance, 15.0)) return sum; // eq. 3.9
+    if (accepted(whole, left, right, h / length, l1, tolerance, 15.0)) // eq. 3.9
+        return sum_of(left, right);
     if (depth >= max_depth) {
+        const auto sum = sum_of(left, right);
         for (std::size_t j = 0; j < sum.size(); ++j)
             unresolved[j] += magnitude_of(sum[j] - whole[j]) / 15.0;
         return sum;
