@@ -52,6 +52,10 @@ target_compile_definitions(propload_xfoil PRIVATE PROPLOAD_XFOIL_SHIM_NAME="${PR
 install(TARGETS propload_xfoil_no_fpe_traps LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/propload)
 target_include_directories(propload_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(propload_model PRIVATE propload_warnings)
+# The unsteady model never reads errno: without it, each square root of the integrators' error
+# control is the one instruction (the library's call on a negative argument, only to set errno,
+# and its test go). The same results bit for bit (IEEE square roots are correctly rounded).
+set_source_files_properties(model/unsteady.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 add_library(propload_io STATIC
   io/input_error.cpp
