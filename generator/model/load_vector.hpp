@@ -41,8 +41,8 @@ inline double magnitude_of(const std::complex<double>& v) {
     return std::sqrt(v.real() * v.real() + v.imag() * v.imag());
 }
 
-// Vector operations for the integrators, on fixed (std::array) and sized (std::vector) vectors
-// of real or complex components.
+// Vector operations for the integrators, on fixed (std::array) and sized (std::vector, with any
+// allocator) vectors of real or complex components.
 template <class Scalar, std::size_t N>
 std::array<Scalar, N> operator+(std::array<Scalar, N> a, const std::array<Scalar, N>& b) {
     for (std::size_t j = 0; j < N; ++j)
@@ -73,34 +73,36 @@ std::array<Scalar, N> zero_like(const std::array<Scalar, N>&) {
     return {};
 }
 
-template <class Scalar>
-std::vector<Scalar> operator+(std::vector<Scalar> a, const std::vector<Scalar>& b) {
+template <class Scalar, class Alloc>
+std::vector<Scalar, Alloc> operator+(std::vector<Scalar, Alloc> a,
+                                     const std::vector<Scalar, Alloc>& b) {
     for (std::size_t j = 0; j < a.size(); ++j)
         a[j] += b[j];
     return a;
 }
-template <class Scalar>
-std::vector<Scalar>& operator+=(std::vector<Scalar>& a, const std::vector<Scalar>& b) {
+template <class Scalar, class Alloc>
+std::vector<Scalar, Alloc>& operator+=(std::vector<Scalar, Alloc>& a,
+                                       const std::vector<Scalar, Alloc>& b) {
     for (std::size_t j = 0; j < a.size(); ++j)
         a[j] += b[j];
     return a;
 }
-template <class Scalar>
-std::vector<Scalar> operator*(double s, std::vector<Scalar> a) {
+template <class Scalar, class Alloc>
+std::vector<Scalar, Alloc> operator*(double s, std::vector<Scalar, Alloc> a) {
     for (auto& v : a)
         v *= s;
     return a;
 }
-template <class Scalar>
-std::vector<double> magnitude(const std::vector<Scalar>& a) {
+template <class Scalar, class Alloc>
+std::vector<double> magnitude(const std::vector<Scalar, Alloc>& a) {
     std::vector<double> m(a.size());
     for (std::size_t j = 0; j < a.size(); ++j)
         m[j] = magnitude_of(a[j]);
     return m;
 }
-template <class Scalar>
-std::vector<Scalar> zero_like(const std::vector<Scalar>& a) {
-    return std::vector<Scalar>(a.size());
+template <class Scalar, class Alloc>
+std::vector<Scalar, Alloc> zero_like(const std::vector<Scalar, Alloc>& a) {
+    return std::vector<Scalar, Alloc>(a.size());
 }
 
 // w (a + (4 b + c)), component by component, as one new vector: Simpson's rule on a panel

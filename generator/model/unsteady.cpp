@@ -2,6 +2,7 @@
 
 #include "azimuth.hpp"
 #include "inflow_field.hpp"
+#include "integrand_allocator.hpp"
 #include "theodorsen.hpp"
 
 #include <algorithm>
@@ -16,6 +17,8 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 using Complex = std::complex<double>;
+// The integrand at a node: [angle][frequency][component].
+using Integrand = std::vector<Complex, IntegrandAllocator<Complex>>;
 
 // a b without the library's recovery of an infinite product from NaN parts (C99 Annex G): the
 // factors here are finite, and the test for NaN would be most of the product's cost. The same
@@ -197,7 +200,7 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
     // pair gamma_c +- delta, or in axial flow every azimuth), summed.
     const auto derivatives_at = [&](double x, const std::vector<FrequencyResponse>& per_frequency,
                                     std::initializer_list<Azimuth> azimuths) {
-        std::vector<Complex> values(per_angle * na);
+        Integrand values(per_angle * na);
         for (std::size_t a = 0; a < na; ++a) {
             ProjectedInflow inflow;
             for (const Azimuth& azimuth : azimuths) {
