@@ -128,7 +128,7 @@ Magnitudes with_floor(Magnitudes l1) {
     return l1;
 }
 
-// Whether the finer estimate left + right (summed as sum_of does) is within the tolerance of
+// Whether the finer estimate left + right (summed as operator+ does) is within the tolerance of
 // coarse, without forming the sum: a panel that is refined further never needs it.
 template <class Vec, class Magnitudes>
 bool accepted(const Vec& coarse, const Vec& left, const Vec& right, double budget_fraction,
@@ -152,9 +152,9 @@ Vec simpson_refine(F& f, double a, double b, const Vec& fa, const Vec& fm, const
     const auto left = simpson_panel(h / 12.0, fa, fl, fm); // eq. 3.5 on each half
     const auto right = simpson_panel(h / 12.0, fm, fr, fb);
     if (accepted(whole, left, right, h / length, l1, tolerance, 15.0)) // eq. 3.9
-        return sum_of(left, right);
+        return left + right;
     if (depth >= max_depth) {
-        const auto sum = sum_of(left, right);
+        const auto sum = left + right;
         for (std::size_t j = 0; j < sum.size(); ++j)
             unresolved[j] += magnitude_of(sum[j] - whole[j]) / 15.0;
         return sum;

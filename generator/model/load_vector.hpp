@@ -115,15 +115,6 @@ Vec simpson_panel(double w, const Vec& a, const Vec& b, const Vec& c) {
     return r;
 }
 
-// a + b, component by component, as one new vector.
-template <class Vec>
-Vec sum_of(const Vec& a, const Vec& b) {
-    Vec r = a;
-    for (std::size_t j = 0; j < r.size(); ++j)
-        r[j] += b[j];
-    return r;
-}
-
 // a += w b, component by component, without a temporary.
 template <class Vec>
 void add_scaled(Vec& a, double w, const Vec& b) {
