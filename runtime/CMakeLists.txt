@@ -3,6 +3,7 @@
 #   propload_rt         static, C ABI, reads HDF5 tables and rt-binary tables (links HDF5's C library)
 #   propload_rt_shared  the same as a shared library (libpropload_rt.so)
 #   propload_rt_nohdf5  static, C ABI, rt-binary tables only: nothing beyond the C/C++ runtime
+#   propload_rt_baseline_isa  (with the tests) propload_rt without the AVX2 clones, for tests/isa
 find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(propload_rt_core OBJECT src/grid_axis.cpp src/lookup_table.cpp src/table_set.cpp src/rt_binary.cpp
@@ -10,14 +11,22 @@ add_library(propload_rt_core OBJECT src/grid_axis.cpp src/lookup_table.cpp src/t
 # The C ABI apart: its lookups are compiled for baseline x86-64 and for AVX2 (src/isa_clones.hpp),
 # and the tests build it once more with the baseline only, to compare the two bit for bit.
 add_library(propload_rt_c_api OBJECT src/c_api.cpp)
-# No contraction into fused multiply-adds, whatever the compiler's default (clang's is on): the
-# clones' arithmetic is the baseline's, operation for operation.
-target_compile_options(propload_rt_c_api PRIVATE -ffp-contract=off)
-foreach(part propload_rt_core propload_rt_c_api)
+set(c_api_parts propload_rt_c_api)
+if(PROPLOAD_BUILD_TESTS) # the same C ABI without the clones (tests/isa), in propload_rt_baseline_isa
+  add_library(propload_rt_c_api_baseline OBJECT src/c_api.cpp)
+  target_compile_definitions(propload_rt_c_api_baseline PRIVATE PROPLOAD_RT_NO_ISA_CLONES)
+  list(APPEND c_api_parts propload_rt_c_api_baseline)
+endif()
+foreach(part propload_rt_core ${c_api_parts})
   set_target_properties(${part} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_include_directories(${part} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:include>)
   target_link_libraries(${part} PRIVATE propload_warnings)
+endforeach()
+# No contraction into fused multiply-adds, whatever the compiler's default (clang's is on): the
+# clones' arithmetic is the baseline's, operation for operation.
+foreach(part ${c_api_parts})
+  target_compile_options(${part} PRIVATE -ffp-contract=off)
 endforeach()
 
 add_library(propload_rt_hdf5_loader OBJECT src/hdf5_table_reader.cpp src/hdf5_attributes.cpp
@@ -34,14 +43,22 @@ add_library(propload_rt_nohdf5_loader OBJECT src/hdf5_table_unavailable.cpp)
 set_target_properties(propload_rt_nohdf5_loader PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(propload_rt_nohdf5_loader PRIVATE propload_warnings)
 
-foreach(lib propload_rt propload_rt_shared)
-  if(lib STREQUAL propload_rt)
-    add_library(${lib} STATIC)
-  else()
+set(hdf5_libraries propload_rt propload_rt_shared)
+if(PROPLOAD_BUILD_TESTS)
+  list(APPEND hdf5_libraries propload_rt_baseline_isa)
+endif()
+foreach(lib ${hdf5_libraries})
+  set(c_api propload_rt_c_api)
+  if(lib STREQUAL propload_rt_shared)
     add_library(${lib} SHARED)
     set_target_properties(${lib} PROPERTIES OUTPUT_NAME propload_rt VERSION ${PROJECT_VERSION} SOVERSION 1)
+  else()
+    add_library(${lib} STATIC)
+    if(lib STREQUAL propload_rt_baseline_isa)
+      set(c_api propload_rt_c_api_baseline)
+    endif()
   endif()
-  target_sources(${lib} PRIVATE $<TARGET_OBJECTS:propload_rt_core> $<TARGET_OBJECTS:propload_rt_c_api>
+  target_sources(${lib} PRIVATE $<TARGET_OBJECTS:propload_rt_core> $<TARGET_OBJECTS:${c_api}>
                                 $<TARGET_OBJECTS:propload_rt_hdf5_loader>)
   target_include_directories(${lib} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                            $<INSTALL_INTERFACE:include>)

@@ -238,19 +238,10 @@ add_test(NAME export_jsbsim_xml COMMAND bash -c "\"$0\" export --format jsbsim \
 set_tests_properties(export_jsbsim_xml PROPERTIES FIXTURES_REQUIRED runtime_table)
 propload_cli(export_jsbsim_sense 2 "--sense must be 1 or -1" export --format jsbsim ${bad}/nothere.h5 ${CMAKE_CURRENT_BINARY_DIR}/never --sense 2)
 
-# The lookups' AVX2 clones against the baseline x86-64 build of the same C ABI, bit for bit: the
-# runtime compiled once more without the clones, and one digest program linked against each.
-find_package(HDF5 REQUIRED COMPONENTS C)
-add_library(propload_rt_c_api_baseline OBJECT ${PROJECT_SOURCE_DIR}/runtime/src/c_api.cpp)
-target_compile_definitions(propload_rt_c_api_baseline PRIVATE PROPLOAD_RT_NO_ISA_CLONES)
-target_compile_options(propload_rt_c_api_baseline PRIVATE -ffp-contract=off)
-target_include_directories(propload_rt_c_api_baseline PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
-add_library(propload_rt_baseline_isa STATIC $<TARGET_OBJECTS:propload_rt_core> $<TARGET_OBJECTS:propload_rt_c_api_baseline>
-                                            $<TARGET_OBJECTS:propload_rt_hdf5_loader>)
-target_link_libraries(propload_rt_baseline_isa PRIVATE ${HDF5_C_LIBRARIES} $<$<BOOL:${PROPLOAD_MPI}>:MPI::MPI_C>)
+# The lookups' AVX2 clones against the baseline x86-64 build of the same C ABI, bit for bit
+# (propload_rt_baseline_isa, runtime/CMakeLists.txt): one digest program linked against each.
 foreach(variant lookup_digest lookup_digest_baseline_isa)
   add_executable(${variant} isa/lookup_digest.cpp)
-  target_include_directories(${variant} PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include)
   target_link_libraries(${variant} PRIVATE propload_warnings)
 endforeach()
 target_link_libraries(lookup_digest PRIVATE propload_rt)
