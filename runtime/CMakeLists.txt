@@ -24,9 +24,11 @@ foreach(part propload_rt_core ${c_api_parts})
   target_link_libraries(${part} PRIVATE propload_warnings)
 endforeach()
 # No contraction into fused multiply-adds, whatever the compiler's default (clang's is on): the
-# clones' arithmetic is the baseline's, operation for operation.
+# clones' arithmetic is the baseline's, operation for operation. No errno from the math
+# functions (the runtime never reads it): a square root is one instruction, with no call for a
+# negative argument that would make the lookups' common case save registers.
 foreach(part ${c_api_parts})
-  target_compile_options(${part} PRIVATE -ffp-contract=off)
+  target_compile_options(${part} PRIVATE -ffp-contract=off -fno-math-errno)
 endforeach()
 
 add_library(propload_rt_hdf5_loader OBJECT src/hdf5_table_reader.cpp src/hdf5_attributes.cpp

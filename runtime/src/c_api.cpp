@@ -19,6 +19,9 @@
 struct propload_rt_table {
     propload::rt::TableSet set;
     bool extrapolate = false;
+    // The steady table when it is of format 2 and stores the mirror plane's four components (the
+    // velocity lookup's common case, velocity_lookup_in_cell), else null. Set on opening.
+    const propload::rt::LookupTable* mirror_plane_steady = nullptr;
 };
 
 namespace {
@@ -34,6 +37,10 @@ int finish_open(propload::rt::TableSet&& set, unsigned options, propload_rt_tabl
     auto* table = new (std::nothrow)
         propload_rt_table{std::move(set), (options & PROPLOAD_RT_EXTRAPOLATE) != 0};
     if (!table) return 3;
+    const LookupTable* steady = table->set.get(TableKind::steady);
+    if (steady && table->set.frame == propload::rt::TableFrame::cross_flow &&
+        steady->stores_mirror_plane_components)
+        table->mirror_plane_steady = steady;
     *out = table;
     return 0;
 }
@@ -118,12 +125,44 @@ PROPLOAD_RT_OUT_OF_LINE unsigned batch_velocity_lookup(const propload_rt_table* 
     return velocity_lookup_in(t, table, nullptr, pitch, u, v, w, n, diameter, coeff);
 }
 
-[[gnu::always_inline]] inline unsigned velocity_lookup(const propload_rt_table* t, unsigned* hints,
-                                                       double pitch, double u, double v, double w,
-                                                       double n, double diameter, double coeff[6]) {
+// A velocity lookup, every case.
+PROPLOAD_RT_OUT_OF_LINE unsigned velocity_lookup(const propload_rt_table* t, unsigned* hints,
+                                                 double pitch, double u, double v, double w,
+                                                 double n, double diameter, double coeff[6]) {
     const LookupTable* table = steady_table(t, coeff);
     if (!table) return PROPLOAD_RT_NO_TABLE;
     return velocity_lookup_in(t, *table, hints, pitch, u, v, w, n, diameter, coeff);
+}
+
+// The common case of a velocity lookup, which velocity_lookup answers alike: a table of format 2
+// storing the mirror plane's components, n D and the cross-flow speed regular, the query in a
+// cell whose corners all converged, and with hints every coordinate in its hinted cell. Whether
+// it is (coeff written only then). A leaf without calls, so that it saves no registers.
+[[gnu::always_inline]] inline bool velocity_lookup_in_cell(const propload_rt_table* t,
+                                                           const unsigned* hints, double pitch,
+                                                           double u, double v, double w, double n,
+                                                           double diameter, double coeff[6]) {
+    const LookupTable* table = t ? t->mirror_plane_steady : nullptr;
+    if (!table || !coeff) return false;
+    const double nd = n * diameter, inverse_nd = 1.0 / nd;
+    propload::rt::WindDirection wind;
+    if (!(std::isfinite(nd) && std::isfinite(inverse_nd)) ||
+        !propload::rt::regular_wind_of_velocity(u, v, w, inverse_nd, wind))
+        return false;
+    const double x[3] = {wind.j_axial, pitch, wind.j_cross};
+    propload::rt::CellPosition p[3];
+    if (hints) {
+        if (!propload::rt::locate_in_hinted_cells<3>(*table, x, hints, p)) return false;
+    } else {
+        if (!propload::rt::all_inside<3>(*table, x)) return false;
+        propload::rt::locate_inside<3>(*table, x, nullptr, p);
+    }
+    const std::size_t base = propload::rt::lowest_corner<3>(*table, p);
+    if (!propload::rt::known_clean(*table, base)) return false;
+    double stored[4];
+    propload::rt::blend_corners<3, 4>(*table, base, p, stored);
+    propload::rt::rotate_mirror_plane_from_reference(stored, wind, coeff);
+    return true;
 }
 
 // The cell of a derivative table, and one table's cell blended: out of line, so that the
@@ -273,6 +312,7 @@ PROPLOAD_RT_ISA_CLONES unsigned propload_rt_steady_velocity(const propload_rt_ta
                                                             double pitch, double u, double v,
                                                             double w, double n, double diameter,
                                                             double coeff[6]) {
+    if (velocity_lookup_in_cell(t, nullptr, pitch, u, v, w, n, diameter, coeff)) return 0;
     return velocity_lookup(t, nullptr, pitch, u, v, w, n, diameter, coeff);
 }
 
@@ -280,7 +320,9 @@ PROPLOAD_RT_ISA_CLONES unsigned
 propload_rt_steady_velocity_hinted(const propload_rt_table* t, propload_rt_hint* hint, double pitch,
                                    double u, double v, double w, double n, double diameter,
                                    double coeff[6]) {
-    return velocity_lookup(t, hint ? hint->cell : nullptr, pitch, u, v, w, n, diameter, coeff);
+    if (!hint) return velocity_lookup(t, nullptr, pitch, u, v, w, n, diameter, coeff);
+    if (velocity_lookup_in_cell(t, hint->cell, pitch, u, v, w, n, diameter, coeff)) return 0;
+    return velocity_lookup(t, hint->cell, pitch, u, v, w, n, diameter, coeff);
 }
 
 PROPLOAD_RT_ISA_CLONES unsigned propload_rt_steady_batch(const propload_rt_table* t, size_t n,

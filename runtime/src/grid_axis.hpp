@@ -40,6 +40,10 @@ class GridAxis {
     // range and extrapolation (the hot path of a lookup).
     bool holds(double x) const { return x >= inside_low_ && x < inside_high_; }
     inline CellPosition locate_inside(double x, unsigned* hint) const;
+    // Whether x lies in the hinted cell (clamped to the axis; false for NaN), and into p the
+    // position locate_inside would give for it there: a hinted lookup's first try, which needs
+    // no range test (every cell lies inside the axis) and leaves the hint as it is.
+    inline bool locate_in_hinted_cell(double x, unsigned hint, CellPosition& p) const;
 
     // The breakpoint comparisons the search for x makes (without a hint): 1 on an index-mapped
     // axis, and at most ceil(log2(n)) on any other; the test of the bound uses it.
@@ -93,6 +97,13 @@ unsigned GridAxis::search(double x) const {
     if (buckets_.empty()) return bisect(x, nullptr);
     const Bucket& bucket = buckets_[bucket_of(x)];
     return bucket.cells_before + static_cast<unsigned>(x >= bucket.breakpoint);
+}
+
+bool GridAxis::locate_in_hinted_cell(double x, unsigned hint, CellPosition& p) const {
+    const unsigned i = std::min(hint, last_cell_);
+    const Cell& cell = cells_[i];
+    p = {i, (x - cell.low) * cell.inverse_width, 0u};
+    return (x >= cell.low) & (x < cell.high);
 }
 
 CellPosition GridAxis::locate_inside(double x, unsigned* hint) const {

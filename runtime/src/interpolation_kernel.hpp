@@ -47,23 +47,46 @@ template <std::size_t A, std::size_t D, std::size_t C>
     }
 }
 
+// The index of the cell's lowest corner.
+template <std::size_t D>
+[[gnu::always_inline]] inline std::size_t lowest_corner(const LookupTable& t,
+                                                        const CellPosition* p) {
+    std::size_t base = 0;
+    for (std::size_t a = 0; a < D; ++a)
+        base += p[a].index * t.point_step[a];
+    return base;
+}
+
+// Whether every corner of the cell whose lowest corner is `base` converged, as prepare() found.
+inline bool known_clean(const LookupTable& t, std::size_t base) {
+    return !t.clean_cells.empty() && t.clean_cells[base];
+}
+
+// The corners of the cell whose lowest corner is `base` blended, without their status.
+template <std::size_t D, std::size_t C>
+[[gnu::always_inline]] inline void blend_corners(const LookupTable& t, std::size_t base,
+                                                 const CellPosition* p, double* out) {
+    std::size_t offset[D];
+    double u[D];
+    for (std::size_t a = 0; a < D; ++a) {
+        offset[a] = t.point_step[a] * C;
+        u[a] = p[a].fraction;
+    }
+    blend_from<0, D, C>(t.values.data() + base * C, offset, u, out);
+}
+
 // The cell's corners blended (the C values stored per point), and whether one of non-zero
 // weight is flagged.
 template <std::size_t D, std::size_t C>
 [[gnu::always_inline]] inline unsigned blend_cell(const LookupTable& t, const CellPosition* p,
                                                   double* out) {
-    std::size_t base = 0, offset[D];
+    const std::size_t base = lowest_corner<D>(t, p);
+    blend_corners<D, C>(t, base, p, out);
+    if (known_clean(t, base)) return 0;
     double u[D];
-    for (std::size_t a = 0; a < D; ++a) {
-        base += p[a].index * t.point_step[a];
-        offset[a] = t.point_step[a] * C;
+    for (std::size_t a = 0; a < D; ++a)
         u[a] = p[a].fraction;
-    }
-    blend_from<0, D, C>(t.values.data() + base * C, offset, u, out);
-    if ((t.clean_cells.empty() || !t.clean_cells[base]) &&
-        corner_flagged<D>(t, base, t.point_step.data(), u))
-        return PROPLOAD_RT_FLAGGED_POINT;
-    return 0;
+    return corner_flagged<D>(t, base, t.point_step.data(), u) ? PROPLOAD_RT_FLAGGED_POINT : 0u;
 }
 
 // The cell blended into all C components of the table, of which S are stored (the others are
@@ -125,6 +148,16 @@ template <std::size_t D>
         p[a] = t.axes[a].locate_inside(x[a], hints ? hints + a : nullptr);
 }
 
+// Whether every coordinate lies in its hinted cell, with the cell's positions into p.
+template <std::size_t D>
+[[gnu::always_inline]] inline bool locate_in_hinted_cells(const LookupTable& t, const double* x,
+                                                          const unsigned* hints, CellPosition* p) {
+    bool held = true;
+    for (std::size_t a = 0; a < D; ++a)
+        held &= t.axes[a].locate_in_hinted_cell(x[a], hints[a], p[a]);
+    return held;
+}
+
 // The cell of x on t's axes, into p; returns the flags (those of a NaN: nan_flags).
 template <std::size_t D>
 [[gnu::always_inline]] inline unsigned locate_cell(const LookupTable& t, const double* x,
@@ -159,9 +192,12 @@ template <std::size_t D, std::size_t C, class Blend>
 [[gnu::always_inline]] inline unsigned locate_and_blend(const LookupTable& t, const double* x,
                                                         double* out, bool extrapolate,
                                                         unsigned* hints, Blend blend) {
+    CellPosition p[D];
+    // A time-stepping loop's common case: every coordinate still in the previous lookup's cell
+    // (one branch, no range tests, the hints unchanged).
+    if (hints && locate_in_hinted_cells<D>(t, x, hints, p)) return blend(p, out);
     if (!all_inside<D>(t, x))
         return locate_outside_and_blend<D, C>(t, x, out, extrapolate, hints, blend);
-    CellPosition p[D];
     locate_inside<D>(t, x, hints, p);
     return blend(p, out);
 }

@@ -23,21 +23,31 @@ struct WindDirection {
 // (u, v, w): the propeller's velocity through the air in axes x forward along the shaft, y
 // right, z down (a simulator's body axes); inverse_nd = 1 / (n D). The relative wind in the
 // propeller axes of the thesis (y left, z up) is then (-u, v, w): y and z change sign twice.
-[[gnu::always_inline]] inline WindDirection wind_of_velocity(double u, double v, double w,
-                                                             double inverse_nd) {
-    WindDirection d;
+// The common case, a cross-flow speed whose squares are far from underflow and overflow:
+// whether it is, and then the direction into d (else d holds J_axial and J_cross only).
+[[gnu::always_inline]] inline bool regular_wind_of_velocity(double u, double v, double w,
+                                                            double inverse_nd, WindDirection& d) {
     d.j_axial = u * inverse_nd;
     // J_cross >= 0: a negative n D turns the direction of the cross-flow instead.
     const double scale = std::abs(inverse_nd), turn = std::copysign(1.0, inverse_nd);
     // The cross-flow speed before the scaling, so that its square root runs beside the division
     // that gave inverse_nd (the lookup's longest chain of dependent instructions).
     const double cross = std::sqrt(v * v + w * w);
-    d.j_cross = cross * scale;               // NaN for a NaN component
-    if (cross >= 1e-150 && cross <= 1e150) { // squares far from underflow and overflow
-        const double inverse = turn / cross;
-        d.ey = v * inverse;
-        d.ez = w * inverse;
-    } else if (!std::isnan(cross) && (v != 0.0 || w != 0.0)) {
+    d.j_cross = cross * scale; // NaN for a NaN component
+    if (!(cross >= 1e-150 && cross <= 1e150)) return false;
+    const double inverse = turn / cross;
+    d.ey = v * inverse;
+    d.ez = w * inverse;
+    return true;
+}
+
+[[gnu::always_inline]] inline WindDirection wind_of_velocity(double u, double v, double w,
+                                                             double inverse_nd) {
+    WindDirection d;
+    if (regular_wind_of_velocity(u, v, w, inverse_nd, d)) return d;
+    const double scale = std::abs(inverse_nd), turn = std::copysign(1.0, inverse_nd);
+    const double cross = std::sqrt(v * v + w * w); // as above: a rare case
+    if (!std::isnan(cross) && (v != 0.0 || w != 0.0)) {
         // Squares that underflow or overflow, or an infinite cross-flow: the components scaled
         // by the larger, the infinite ones as +-1 (inf / inf would be NaN).
         const double larger = std::max(std::abs(v), std::abs(w));

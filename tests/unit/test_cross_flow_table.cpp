@@ -331,7 +331,9 @@ BOOST_AUTO_TEST_CASE(velocity_lookup_turns_the_four_stored_components_as_the_gen
     // The steady table stores CFx CFz CMx CMz, and the velocity lookup turns those four straight
     // into the wind's frame. Against the general path at random points of the table, every
     // direction of the cross-flow: all six components from LookupTable::evaluate (CFy and CMy
-    // as zeros), turned by rotate_from_reference. Equal bit for bit but the sign of a zero.
+    // as zeros), turned by rotate_from_reference. Equal bit for bit but the sign of a zero. The
+    // same from each entry of the velocity: plain, hinted (the cell the hint names, and another
+    // one), and batched, whose common cases take separate paths (c_api.cpp).
     rt::TableSet set;
     BOOST_REQUIRE_EQUAL(rt::load_table_file(small_table(), set), "");
     const auto& steady = *set.get(rt::TableKind::steady);
@@ -346,6 +348,7 @@ BOOST_AUTO_TEST_CASE(velocity_lookup_turns_the_four_stored_components_as_the_gen
     };
     std::uniform_real_distribution<double> turn(-M_PI, M_PI);
     constexpr double n = 25.0, diameter = 2.0;
+    propload_rt_hint hint{};
     for (int k = 0; k < 500; ++k) {
         const double j_axial = within(steady.axes[0]), pitch = within(steady.axes[1]);
         const double j_cross = within(steady.axes[2]), psi = turn(rng);
@@ -358,8 +361,21 @@ BOOST_AUTO_TEST_CASE(velocity_lookup_turns_the_four_stored_components_as_the_gen
         double reference[6], general[6];
         BOOST_TEST(steady.evaluate(x, reference, false, nullptr) == flags);
         rt::rotate_from_reference(reference, wind, general);
-        for (int c = 0; c < 6; ++c)
+        double moved[6], held[6], batch[6];
+        unsigned batch_flags = 0;
+        BOOST_TEST(propload_rt_steady_velocity_hinted(t, &hint, pitch, u, v, w, n, diameter,
+                                                      moved) == flags); // another cell's hint
+        BOOST_TEST(propload_rt_steady_velocity_hinted(t, &hint, pitch, u, v, w, n, diameter,
+                                                      held) == flags); // this cell's
+        propload_rt_steady_velocity_batch(t, 1, &pitch, &u, &v, &w, &n, diameter, batch,
+                                          &batch_flags);
+        BOOST_TEST(batch_flags == flags);
+        for (int c = 0; c < 6; ++c) {
             BOOST_TEST(fused[c] == general[c], "component " << c << " point " << k);
+            BOOST_TEST(moved[c] == general[c], "component " << c << " point " << k);
+            BOOST_TEST(held[c] == general[c], "component " << c << " point " << k);
+            BOOST_TEST(batch[c] == general[c], "component " << c << " point " << k);
+        }
     }
     propload_rt_close(t);
 }
