@@ -22,6 +22,9 @@ struct propload_rt_table {
     // The steady table when it is of format 2 and stores the mirror plane's four components (the
     // velocity lookup's common case, velocity_lookup_in_cell), else null. Set on opening.
     const propload::rt::LookupTable* mirror_plane_steady = nullptr;
+    // The derivative tables d/dalpha and d/dbeta when the file is of format 2 and holds both
+    // (the unsteady lookup's common case, unsteady_lookup_in_cell), else null. Set on opening.
+    const propload::rt::LookupTable* cross_flow_derivative[2] = {nullptr, nullptr};
 };
 
 namespace {
@@ -41,6 +44,12 @@ int finish_open(propload::rt::TableSet&& set, unsigned options, propload_rt_tabl
     if (steady && table->set.frame == propload::rt::TableFrame::cross_flow &&
         steady->stores_mirror_plane_components)
         table->mirror_plane_steady = steady;
+    const LookupTable* d_alpha = table->set.get(TableKind::d_alpha);
+    const LookupTable* d_beta = table->set.get(TableKind::d_beta);
+    if (d_alpha && d_beta && table->set.frame == propload::rt::TableFrame::cross_flow) {
+        table->cross_flow_derivative[0] = d_alpha;
+        table->cross_flow_derivative[1] = d_beta;
+    }
     *out = table;
     return 0;
 }
@@ -179,6 +188,18 @@ PROPLOAD_RT_OUT_OF_LINE unsigned blend_derivative(const LookupTable& table,
     return propload::rt::blend_components<4, 12>(table, cell, reference);
 }
 
+// A reference table's derivative (re, im interleaved) turned to the wind's frame, times weight,
+// added to output.
+[[gnu::always_inline]] inline void add_turned(const double* reference,
+                                              const propload::rt::WindDirection& wind,
+                                              double weight, double* output) {
+    double rotated[12];
+    for (std::size_t part = 0; part < 2; ++part) // re, then im
+        propload::rt::rotate_from_reference(reference + part, wind, rotated + part, 2);
+    for (int c = 0; c < 12; ++c)
+        output[c] += weight * rotated[c];
+}
+
 void copy_split(const double* interleaved, double* re, double* im) {
     for (int c = 0; c < 6; ++c) {
         if (re) re[c] = interleaved[2 * c];
@@ -229,16 +250,35 @@ void copy_split(const double* interleaved, double* re, double* im) {
             fill_nan(reference, 12);
         else
             flags |= blend_derivative(*tables[k], cell, reference);
-        double rotated[12];
-        for (std::size_t part = 0; part < 2; ++part) // re, then im
-            propload::rt::rotate_from_reference(reference + part, chain.wind, rotated + part, 2);
-        for (int o = 0; o < 2; ++o) {
-            if (!outputs[o]) continue;
-            for (int c = 0; c < 12; ++c)
-                outputs[o][c] += weight[o][k] * rotated[c];
-        }
+        for (int o = 0; o < 2; ++o)
+            if (outputs[o]) add_turned(reference, chain.wind, weight[o][k], outputs[o]);
     }
     return flags;
+}
+
+// The common case of the lookup of one derivative at beta = 0 (propload_rt_unsteady), which
+// unsteady_lookup answers alike: a file of format 2 with both derivative tables, the query inside
+// the table in a cell whose corners all converged. Whether it is (re, im written only then).
+// Without sideslip d/dalpha is d/dtheta alone, and d/dbeta d/dpsi alone (AngleChain's weights
+// alpha_psi and beta_theta are zero). A leaf without calls.
+[[gnu::always_inline]] inline bool unsteady_lookup_in_cell(const propload_rt_table* t,
+                                                           bool of_alpha, double J, double pitch,
+                                                           double alpha, double freq, double re[6],
+                                                           double im[6]) {
+    const LookupTable* table = t ? t->cross_flow_derivative[of_alpha ? 0 : 1] : nullptr;
+    if (!table) return false;
+    const auto chain = propload::rt::angle_chain(J, alpha, 0.0);
+    const double x[4] = {chain.wind.j_axial, pitch, chain.wind.j_cross, freq};
+    if (!propload::rt::all_inside<4>(*table, x)) return false;
+    propload::rt::CellPosition p[4];
+    propload::rt::locate_inside<4>(*table, x, nullptr, p);
+    const std::size_t base = propload::rt::lowest_corner<4>(*table, p);
+    if (!propload::rt::known_clean(*table, base)) return false;
+    double reference[12], derivative[12] = {};
+    propload::rt::blend_component_corners<4, 12>(*table, base, p, reference);
+    add_turned(reference, chain.wind, of_alpha ? chain.alpha_theta : chain.beta_psi, derivative);
+    copy_split(derivative, re, im);
+    return true;
 }
 
 } // namespace
@@ -368,8 +408,9 @@ PROPLOAD_RT_ISA_CLONES unsigned propload_rt_unsteady(const propload_rt_table* t,
         if (im) fill_nan(im, 6);
         return PROPLOAD_RT_NO_TABLE;
     }
-    double derivative[12];
     const bool of_alpha = wrt == PROPLOAD_RT_WRT_ALPHA;
+    if (unsteady_lookup_in_cell(t, of_alpha, J, pitch, alpha, freq, re, im)) return 0;
+    double derivative[12];
     const unsigned flags =
         unsteady_lookup(t, J, pitch, alpha, 0.0, freq, of_alpha ? derivative : nullptr,
                         of_alpha ? nullptr : derivative);

@@ -75,13 +75,11 @@ template <std::size_t D, std::size_t C>
     blend_from<0, D, C>(t.values.data() + base * C, offset, u, out);
 }
 
-// The cell's corners blended (the C values stored per point), and whether one of non-zero
-// weight is flagged.
-template <std::size_t D, std::size_t C>
-[[gnu::always_inline]] inline unsigned blend_cell(const LookupTable& t, const CellPosition* p,
-                                                  double* out) {
-    const std::size_t base = lowest_corner<D>(t, p);
-    blend_corners<D, C>(t, base, p, out);
+// Whether a corner of non-zero weight of the cell whose lowest corner is `base` is flagged: the
+// flag bit or 0.
+template <std::size_t D>
+[[gnu::always_inline]] inline unsigned cell_flags(const LookupTable& t, std::size_t base,
+                                                  const CellPosition* p) {
     if (known_clean(t, base)) return 0;
     double u[D];
     for (std::size_t a = 0; a < D; ++a)
@@ -89,33 +87,52 @@ template <std::size_t D, std::size_t C>
     return corner_flagged<D>(t, base, t.point_step.data(), u) ? PROPLOAD_RT_FLAGGED_POINT : 0u;
 }
 
-// The cell blended into all C components of the table, of which S are stored (the others are
-// zero at every point, LookupTable::prepare).
+// The cell's corners blended (the C values stored per point), and whether one of non-zero
+// weight is flagged.
+template <std::size_t D, std::size_t C>
+[[gnu::always_inline]] inline unsigned blend_cell(const LookupTable& t, const CellPosition* p,
+                                                  double* out) {
+    const std::size_t base = lowest_corner<D>(t, p);
+    blend_corners<D, C>(t, base, p, out);
+    return cell_flags<D>(t, base, p);
+}
+
+// The corners blended into all C components of the table, of which S are stored (the others are
+// zero at every point, LookupTable::prepare), without their status.
 template <std::size_t D, std::size_t S, std::size_t C>
-[[gnu::always_inline]] inline unsigned blend_stored(const LookupTable& t, const CellPosition* p,
-                                                    double* out) {
+[[gnu::always_inline]] inline void blend_stored_corners(const LookupTable& t, std::size_t base,
+                                                        const CellPosition* p, double* out) {
     if constexpr (S == C) {
-        return blend_cell<D, C>(t, p, out);
+        blend_corners<D, C>(t, base, p, out);
     } else {
         double stored[S];
-        const unsigned flags = blend_cell<D, S>(t, p, stored);
+        blend_corners<D, S>(t, base, p, stored);
         for (std::size_t c = 0; c < C; ++c)
             out[c] = 0.0;
         for (std::size_t k = 0; k < S; ++k)
             out[t.stored_component[k]] = stored[k];
-        return flags;
     }
 }
 
-// blend_stored for the count t stores (one predictable branch): the counts prepare() compacts to.
+// blend_stored_corners for the count t stores (one predictable branch): the counts prepare()
+// compacts to.
+template <std::size_t D, std::size_t C>
+[[gnu::always_inline]] inline void blend_component_corners(const LookupTable& t, std::size_t base,
+                                                           const CellPosition* p, double* out) {
+    if (t.stored_components == 4) return blend_stored_corners<D, 4, C>(t, base, p, out);
+    if constexpr (C == 12) {
+        if (t.stored_components == 8) return blend_stored_corners<D, 8, C>(t, base, p, out);
+    }
+    blend_stored_corners<D, C, C>(t, base, p, out);
+}
+
+// All C components of the cell blended, and whether a corner of non-zero weight is flagged.
 template <std::size_t D, std::size_t C>
 [[gnu::always_inline]] inline unsigned blend_components(const LookupTable& t, const CellPosition* p,
                                                         double* out) {
-    if (t.stored_components == 4) return blend_stored<D, 4, C>(t, p, out);
-    if constexpr (C == 12) {
-        if (t.stored_components == 8) return blend_stored<D, 8, C>(t, p, out);
-    }
-    return blend_stored<D, C, C>(t, p, out);
+    const std::size_t base = lowest_corner<D>(t, p);
+    blend_component_corners<D, C>(t, base, p, out);
+    return cell_flags<D>(t, base, p);
 }
 
 // A query with a coordinate outside its axis, or NaN: out of line, so that the common case

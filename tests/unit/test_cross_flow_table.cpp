@@ -17,7 +17,9 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -377,6 +379,49 @@ BOOST_AUTO_TEST_CASE(velocity_lookup_turns_the_four_stored_components_as_the_gen
             BOOST_TEST(batch[c] == general[c], "component " << c << " point " << k);
         }
     }
+    propload_rt_close(t);
+}
+
+BOOST_AUTO_TEST_CASE(one_derivative_is_the_lookup_of_both_without_sideslip) {
+    // propload_rt_unsteady answers its common case (a query inside the table, in a clean cell)
+    // on a path of its own (c_api.cpp); propload_rt_unsteady_derivatives at beta = 0 takes the
+    // general one, whose results the direct model checks (above). Equal bit for bit, flags too,
+    // at random points inside the table and beyond its ends.
+    propload_rt_table* t = nullptr;
+    char err[512];
+    BOOST_REQUIRE_MESSAGE(propload_rt_open(small_table().c_str(), &t, err, sizeof err) == 0, err);
+    const auto range = [&](int table, int axis) {
+        std::vector<double> b(propload_rt_axis(t, table, axis, nullptr, 0));
+        propload_rt_axis(t, table, axis, b.data(), b.size());
+        const double margin = 0.1 * (b.back() - b.front());
+        return std::uniform_real_distribution<double>(b.front() - margin, b.back() + margin);
+    };
+    auto j_axial = range(1, 0), pitch = range(1, 1), j_cross = range(1, 2), freq = range(1, 3);
+    std::mt19937_64 rng(17);
+    int inside = 0;
+    for (int k = 0; k < 400; ++k) {
+        const double ja = j_axial(rng), jc = j_cross(rng) * (k % 2 ? 1.0 : -1.0);
+        const double J = std::hypot(ja, jc), alpha = std::atan2(jc, ja), p = pitch(rng),
+                     f = freq(rng);
+        double both[4][6], one[2][6];
+        const unsigned general = propload_rt_unsteady_derivatives(t, J, p, alpha, 0.0, f, both[0],
+                                                                  both[1], both[2], both[3]);
+        inside += general == 0u;
+        for (const int wrt : {PROPLOAD_RT_WRT_ALPHA, PROPLOAD_RT_WRT_BETA}) {
+            const int first = wrt == PROPLOAD_RT_WRT_ALPHA ? 0 : 2;
+            const unsigned flags = propload_rt_unsteady(t, wrt, J, p, alpha, f, one[0], one[1]);
+            if (general == 0u) BOOST_TEST(flags == 0u);
+            for (int part = 0; part < 2; ++part)
+                for (int c = 0; c < 6; ++c)
+                    BOOST_TEST(std::bit_cast<std::uint64_t>(one[part][c]) ==
+                                   std::bit_cast<std::uint64_t>(both[first + part][c]),
+                               "wrt " << wrt << " part " << part << " component " << c << " point "
+                                      << k << ": " << one[part][c] << " vs "
+                                      << both[first + part][c]);
+        }
+    }
+    BOOST_TEST(inside > 100);
+    BOOST_TEST(inside < 400);
     propload_rt_close(t);
 }
 
