@@ -87,16 +87,6 @@ template <std::size_t D>
     return corner_flagged<D>(t, base, t.point_step.data(), u) ? PROPLOAD_RT_FLAGGED_POINT : 0u;
 }
 
-// The cell's corners blended (the C values stored per point), and whether one of non-zero
-// weight is flagged.
-template <std::size_t D, std::size_t C>
-[[gnu::always_inline]] inline unsigned blend_cell(const LookupTable& t, const CellPosition* p,
-                                                  double* out) {
-    const std::size_t base = lowest_corner<D>(t, p);
-    blend_corners<D, C>(t, base, p, out);
-    return cell_flags<D>(t, base, p);
-}
-
 // The corners blended into all C components of the table, of which S are stored (the others are
 // zero at every point, LookupTable::prepare), without their status.
 template <std::size_t D, std::size_t S, std::size_t C>
@@ -233,9 +223,12 @@ template <std::size_t D, std::size_t S>
 [[gnu::always_inline]] inline unsigned interpolate_stored(const LookupTable& t, const double* x,
                                                           double* stored, bool extrapolate,
                                                           unsigned* hints) {
-    return locate_and_blend<D, S>(
-        t, x, stored, extrapolate, hints,
-        [&t](const CellPosition* p, double* o) { return blend_cell<D, S>(t, p, o); });
+    return locate_and_blend<D, S>(t, x, stored, extrapolate, hints,
+                                  [&t](const CellPosition* p, double* o) {
+                                      const std::size_t base = lowest_corner<D>(t, p);
+                                      blend_corners<D, S>(t, base, p, o);
+                                      return cell_flags<D>(t, base, p);
+                                  });
 }
 
 } // namespace propload::rt
