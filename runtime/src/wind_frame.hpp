@@ -23,8 +23,9 @@ struct WindDirection {
 // (u, v, w): the propeller's velocity through the air in axes x forward along the shaft, y
 // right, z down (a simulator's body axes); inverse_nd = 1 / (n D). The relative wind in the
 // propeller axes of the thesis (y left, z up) is then (-u, v, w): y and z change sign twice.
-// The common case, a cross-flow speed whose squares are far from underflow and overflow:
-// whether it is, and then the direction into d (else d holds J_axial and J_cross only).
+// The common cases, a cross-flow speed whose squares are far from underflow and overflow, or no
+// cross-flow at all (the reference direction, ey 0 and ez 1, as d holds it): whether it is one,
+// and then the direction into d (else d holds J_axial and J_cross only).
 [[gnu::always_inline]] inline bool regular_wind_of_velocity(double u, double v, double w,
                                                             double inverse_nd, WindDirection& d) {
     d.j_axial = u * inverse_nd;
@@ -34,6 +35,7 @@ struct WindDirection {
     // that gave inverse_nd (the lookup's longest chain of dependent instructions).
     const double cross = std::sqrt(v * v + w * w);
     d.j_cross = cross * scale; // NaN for a NaN component
+    if (v == 0.0 && w == 0.0) return true;
     if (!(cross >= 1e-150 && cross <= 1e150)) return false;
     const double inverse = turn / cross;
     d.ey = v * inverse;

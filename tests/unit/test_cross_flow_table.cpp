@@ -353,7 +353,8 @@ BOOST_AUTO_TEST_CASE(velocity_lookup_turns_the_four_stored_components_as_the_gen
     propload_rt_hint hint{};
     for (int k = 0; k < 500; ++k) {
         const double j_axial = within(steady.axes[0]), pitch = within(steady.axes[1]);
-        const double j_cross = within(steady.axes[2]), psi = turn(rng);
+        // Every 25th point in axial flow (v = w = 0, of either sign).
+        const double j_cross = k % 25 == 0 ? 0.0 : within(steady.axes[2]), psi = turn(rng);
         const double u = n * diameter * j_axial, v = n * diameter * j_cross * std::cos(psi),
                      w = n * diameter * j_cross * std::sin(psi);
         double fused[6];
