@@ -64,8 +64,8 @@ bool cross_flow(const propload_rt_table* t) {
 }
 
 // A version 2 steady lookup: the reference frame's loads at (J_axial, pitch, J_cross), turned to
-// the wind's direction. The steady lookups are inlined into each entry point, so that a null
-// hint is known there at compile time and its tests vanish.
+// the wind's direction. Inlined into each caller (the angle entries, the batch, the general
+// velocity lookup), so that a null hint known there at compile time takes its tests away.
 [[gnu::always_inline]] inline unsigned
 cross_flow_steady(const propload_rt_table* t, const LookupTable& table, unsigned* hints,
                   double pitch, const propload::rt::WindDirection& wind, double coeff[6]) {
@@ -146,7 +146,9 @@ PROPLOAD_RT_OUT_OF_LINE unsigned velocity_lookup(const propload_rt_table* t, uns
 // The common case of a velocity lookup, which velocity_lookup answers alike: a table of format 2
 // storing the mirror plane's components, n D and the cross-flow speed regular, the query in a
 // cell whose corners all converged, and with hints every coordinate in its hinted cell. Whether
-// it is (coeff written only then). A leaf without calls, so that it saves no registers.
+// it is (coeff written only then). Without calls but the binary search of an axis that is not
+// index-mapped, so that its entry points need few registers and stack (223 -> 171 instructions
+// per hinted lookup, README "Benchmark").
 [[gnu::always_inline]] inline bool velocity_lookup_in_cell(const propload_rt_table* t,
                                                            const unsigned* hints, double pitch,
                                                            double u, double v, double w, double n,
@@ -260,7 +262,8 @@ void copy_split(const double* interleaved, double* re, double* im) {
 // unsteady_lookup answers alike: a file of format 2 with both derivative tables, the query inside
 // the table in a cell whose corners all converged. Whether it is (re, im written only then).
 // Without sideslip d/dalpha is d/dtheta alone, and d/dbeta d/dpsi alone (AngleChain's weights
-// alpha_psi and beta_theta are zero). A leaf without calls.
+// alpha_psi and beta_theta are zero for a finite alpha; a query inside the table has one).
+// Without calls but the binary search of an axis that is not index-mapped.
 [[gnu::always_inline]] inline bool unsteady_lookup_in_cell(const propload_rt_table* t,
                                                            bool of_alpha, double J, double pitch,
                                                            double alpha, double freq, double re[6],

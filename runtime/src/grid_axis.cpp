@@ -31,7 +31,12 @@ GridAxis::GridAxis(std::vector<double> breakpoints) : breakpoints_(std::move(bre
     for (std::size_t i = 0; i + 1 < n; ++i)
         cells_.push_back(
             {breakpoints_[i], breakpoints_[i + 1], 1.0 / (breakpoints_[i + 1] - breakpoints_[i])});
-    if (n < 2) return;
+    if (n < 2) {
+        // No cell: one that holds no x, for a hinted lookup's first try (locate_in_hinted_cell).
+        cells_.push_back({std::numeric_limits<double>::infinity(),
+                          -std::numeric_limits<double>::infinity(), 0.0});
+        return;
+    }
     last_cell_ = static_cast<unsigned>(cells_.size() - 1);
     inside_low_ = breakpoints_.front();
     inside_high_ = breakpoints_.back();

@@ -40,9 +40,10 @@ class GridAxis {
     // range and extrapolation (the hot path of a lookup).
     bool holds(double x) const { return x >= inside_low_ && x < inside_high_; }
     inline CellPosition locate_inside(double x, unsigned* hint) const;
-    // Whether x lies in the hinted cell (clamped to the axis; false for NaN), and into p the
-    // position locate_inside would give for it there: a hinted lookup's first try, which needs
-    // no range test (every cell lies inside the axis) and leaves the hint as it is.
+    // Whether x lies in the hinted cell (clamped to the axis; false for NaN, and on an axis of a
+    // single breakpoint, whose one stored cell holds nothing), and into p the position
+    // locate_inside would give for it there: a hinted lookup's first try, which needs no range
+    // test (every cell lies inside the axis) and leaves the hint as it is.
     inline bool locate_in_hinted_cell(double x, unsigned hint, CellPosition& p) const;
 
     // The breakpoint comparisons the search for x makes (without a hint): 1 on an index-mapped

@@ -541,3 +541,52 @@ BOOST_AUTO_TEST_CASE(components_zero_everywhere_are_not_stored_and_come_back_zer
     propload_rt_close(dropped);
     propload_rt_close(full);
 }
+
+BOOST_AUTO_TEST_CASE(hinted_lookups_on_an_axis_of_one_breakpoint) {
+    // A table with a single pitch (fixed pitch) or a single beta: a hint, zero or garbage, changes
+    // nothing (the hinted cell of such an axis holds no query: GridAxis::locate_in_hinted_cell).
+    for (const auto frame : {rt::TableFrame::angles, rt::TableFrame::cross_flow}) {
+        const bool v2 = frame == rt::TableFrame::cross_flow;
+        const std::vector<std::vector<double>> b =
+            v2 ? std::vector<std::vector<double>>{{0.0, 0.5, 1.0}, {0.3}, {0.0, 0.5, 1.5}}
+               : std::vector<std::vector<double>>{axes[0], {0.3}, axes[2], {0.0}};
+        rt::LookupTable t;
+        t.dimensions = b.size();
+        for (std::size_t a = 0; a < b.size(); ++a)
+            t.axes[a] = rt::GridAxis(b[a]);
+        t.components = 6;
+        t.status.assign(t.point_count(), rt::converged);
+        for (const double j : b[0])
+            for (const double a : b[2])
+                for (int c = 0; c < 6; ++c)
+                    t.values.push_back(v2 && (c == 1 || c == 4) ? 0.0
+                                                                : multilinear(c, j, 0.3, a, 0.0));
+        rt::TableSet set;
+        set.frame = frame;
+        set.tables[0] = std::move(t);
+        propload_rt_table* table = opened(set);
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<double> any(-0.1, 1.2);
+        propload_rt_hint zero{}, chained{}, garbage;
+        for (int k = 0; k < 200; ++k) {
+            const double J = any(rng), alpha = 0.3 * any(rng), u = any(rng), v = any(rng),
+                         w = any(rng), pitch = k % 2 ? 0.3 : any(rng);
+            std::memset(&garbage, 0xff - k, sizeof garbage);
+            double plain[6], velocity[6];
+            const unsigned flags = propload_rt_steady(table, J, pitch, alpha, 0.0, plain);
+            const unsigned velocity_flags =
+                propload_rt_steady_velocity(table, pitch, u, v, w, 1.0, 1.0, velocity);
+            for (propload_rt_hint* hint : {&zero, &chained, &garbage}) {
+                double hinted[6], hinted_velocity[6];
+                BOOST_TEST(propload_rt_steady_hinted(table, hint, J, pitch, alpha, 0.0, hinted) ==
+                           flags);
+                BOOST_TEST(propload_rt_steady_velocity_hinted(table, hint, pitch, u, v, w, 1.0, 1.0,
+                                                              hinted_velocity) == velocity_flags);
+                BOOST_TEST(std::memcmp(hinted, plain, sizeof plain) == 0);
+                BOOST_TEST(std::memcmp(hinted_velocity, velocity, sizeof velocity) == 0);
+            }
+            zero = {};
+        }
+        propload_rt_close(table);
+    }
+}
