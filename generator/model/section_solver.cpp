@@ -217,8 +217,9 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     bool previous_is_sign[2] = {phi0_is_sign, phi0_is_sign};
     constexpr int steps = 180;
     // Empty at the start of every step (a step that finds a root returns). Declared out of the
-    // loop: constructed in it, the empty optional's storage was cleared at every step (a string
-    // instruction of 15 words per step, 0.1 us per solve where the root lies 10 steps away).
+    // loop: constructed in it, the empty optional's storage was cleared at every step (GCC: a
+    // string instruction of 15 words; the generator's grid was 6 % slower, its roots lying 11
+    // steps from phi0 on average at large cross-flow).
     std::optional<Root> found;
     for (int k = 1; k <= steps; ++k) {
         for (int side = 0; side < 2; ++side) {
