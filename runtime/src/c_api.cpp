@@ -144,11 +144,11 @@ PROPLOAD_RT_OUT_OF_LINE unsigned velocity_lookup(const propload_rt_table* t, uns
 }
 
 // The common case of a velocity lookup, which velocity_lookup answers alike: a table of format 2
-// storing the mirror plane's components, n D and the cross-flow speed regular, the query in a
-// cell whose corners all converged, and with hints every coordinate in its hinted cell. Whether
-// it is (coeff written only then). Without calls but the binary search of an axis that is not
-// index-mapped, so that its entry points need few registers and stack (223 -> 171 instructions
-// per hinted lookup, README "Benchmark").
+// storing the mirror plane's components, n D regular, the cross-flow speed regular or zero
+// (regular_wind_of_velocity), the query in a cell whose corners all converged, and with hints
+// every coordinate in its hinted cell. Whether it is (coeff written only then). Without calls
+// but the binary search of an axis that is not index-mapped, so that its entry points need few
+// registers and stack (223 -> 171 instructions per hinted lookup, README "Benchmark").
 [[gnu::always_inline]] inline bool velocity_lookup_in_cell(const propload_rt_table* t,
                                                            const unsigned* hints, double pitch,
                                                            double u, double v, double w, double n,
@@ -263,7 +263,8 @@ void copy_split(const double* interleaved, double* re, double* im) {
 // the table in a cell whose corners all converged. Whether it is (re, im written only then).
 // Without sideslip d/dalpha is d/dtheta alone, and d/dbeta d/dpsi alone (AngleChain's weights
 // alpha_psi and beta_theta are zero for a finite alpha; a query inside the table has one).
-// Without calls but the binary search of an axis that is not index-mapped.
+// Without calls but the binary search of an axis that is not index-mapped, and libm's sine and
+// cosine of an angle beyond sin_cos's own range.
 [[gnu::always_inline]] inline bool unsteady_lookup_in_cell(const propload_rt_table* t,
                                                            bool of_alpha, double J, double pitch,
                                                            double alpha, double freq, double re[6],
