@@ -1,8 +1,9 @@
 // libFuzzer: the lookups on fixed tables (one uniform and one non-uniform layout, clamped and
-// extrapolated, of format 1 and of format 2), with the query points taken from the input: any
-// doubles, NaN and infinities included, with hints carried between queries and an out-of-range
-// hint; on format 2 also the velocity entry and both derivatives at any (alpha, beta), with and
-// without the components that the runtime drops.
+// extrapolated, of format 1 and of format 2; and both formats with a single pitch, an axis of
+// one breakpoint), with the query points taken from the input: any doubles, NaN and infinities
+// included, with hints carried between queries and an out-of-range hint; the velocity entry with
+// and without a hint; on format 2 also both derivatives at any (alpha, beta), with and without the
+// components that the runtime drops.
 #include "propload/runtime.h"
 #include "rt_binary.hpp"
 
@@ -16,7 +17,8 @@ namespace {
 
 using propload::rt::GridAxis;
 
-propload_rt_table* open_table(bool uniform, unsigned options, bool cross_flow) {
+propload_rt_table* open_table(bool uniform, unsigned options, bool cross_flow,
+                              bool single_pitch = false) {
     propload::rt::TableSet set;
     set.frame =
         cross_flow ? propload::rt::TableFrame::cross_flow : propload::rt::TableFrame::angles;
@@ -26,7 +28,7 @@ propload_rt_table* open_table(bool uniform, unsigned options, bool cross_flow) {
         const std::vector<double> axis = uniform ? std::vector<double>{-1.0, 0.0, 1.0, 2.0}
                                                  : std::vector<double>{-1.0, 0.1, 0.15, 3.0};
         for (std::size_t a = 0; a < t.dimensions; ++a)
-            t.axes[a] = GridAxis(axis);
+            t.axes[a] = GridAxis(a == 1 && single_pitch ? std::vector<double>{0.3} : axis);
         t.components = k == 0 ? 6 : 12;
         t.status.assign(t.point_count(), propload::rt::converged);
         // The non-uniform format 2 tables hold the mirror-symmetric components as exact zeros,
@@ -63,23 +65,25 @@ void check(const double* v, std::size_t n, unsigned flags, bool clamped, double 
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static propload_rt_table* tables[8] = {open_table(true, PROPLOAD_RT_CLAMP, false),
-                                           open_table(false, PROPLOAD_RT_CLAMP, false),
-                                           open_table(true, PROPLOAD_RT_EXTRAPOLATE, false),
-                                           open_table(false, PROPLOAD_RT_EXTRAPOLATE, false),
-                                           open_table(true, PROPLOAD_RT_CLAMP, true),
-                                           open_table(false, PROPLOAD_RT_CLAMP, true),
-                                           open_table(true, PROPLOAD_RT_EXTRAPOLATE, true),
-                                           open_table(false, PROPLOAD_RT_EXTRAPOLATE, true)};
+    static propload_rt_table* tables[10] = {open_table(true, PROPLOAD_RT_CLAMP, false),
+                                            open_table(false, PROPLOAD_RT_CLAMP, false),
+                                            open_table(true, PROPLOAD_RT_EXTRAPOLATE, false),
+                                            open_table(false, PROPLOAD_RT_EXTRAPOLATE, false),
+                                            open_table(true, PROPLOAD_RT_CLAMP, true),
+                                            open_table(false, PROPLOAD_RT_CLAMP, true),
+                                            open_table(true, PROPLOAD_RT_EXTRAPOLATE, true),
+                                            open_table(false, PROPLOAD_RT_EXTRAPOLATE, true),
+                                            open_table(false, PROPLOAD_RT_CLAMP, false, true),
+                                            open_table(false, PROPLOAD_RT_CLAMP, true, true)};
     propload_rt_hint hint{};
     if (size >= sizeof hint) std::memcpy(&hint, data, sizeof hint); // any hint, even nonsense
     for (std::size_t offset = 0; offset + 4 * sizeof(double) <= size;
          offset += 4 * sizeof(double)) {
         double x[4];
         std::memcpy(x, data + offset, sizeof x);
-        for (int k = 0; k < 8; ++k) {
+        for (int k = 0; k < 10; ++k) {
             double coeff[6], re[6], im[6];
-            const bool clamped = k % 4 < 2, cross_flow = k >= 4;
+            const bool clamped = k >= 8 || k % 4 < 2, cross_flow = k == 9 || (k >= 4 && k < 8);
             const double bound = cross_flow ? 16.0 : 8.0;
             check(coeff, 6, propload_rt_steady(tables[k], x[0], x[1], x[2], x[3], coeff), clamped,
                   bound);
@@ -94,6 +98,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             const unsigned fv =
                 propload_rt_steady_velocity(tables[k], x[0], x[1], x[2], x[3], 1.0, 1.0, coeff);
             check(coeff, 6, fv, clamped, bound);
+            const unsigned fh = propload_rt_steady_velocity_hinted(tables[k], &hint, x[0], x[1],
+                                                                   x[2], x[3], 1.0, 1.0, coeff);
+            check(coeff, 6, fh, clamped, bound);
             if (!cross_flow) continue;
             double ar[6], ai[6], br[6], bi[6];
             const unsigned fd = propload_rt_unsteady_derivatives(tables[k], x[0], x[1], x[2], x[3],
