@@ -104,14 +104,22 @@ const LookupTable* steady_table(const propload_rt_table* t, double coeff[6]) {
     return table->evaluate(x, coeff, t->extrapolate, hints);
 }
 
+// 1 / (n D) into inverse_nd, and whether n D can scale a velocity: finite, with a finite inverse
+// (not 0, NaN or subnormal).
+[[gnu::always_inline]] inline bool inverse_of_nd(double n, double diameter, double& inverse_nd) {
+    const double nd = n * diameter;
+    inverse_nd = 1.0 / nd;
+    return std::isfinite(nd) && std::isfinite(inverse_nd);
+}
+
 // A velocity lookup in t's steady table.
 [[gnu::always_inline]] inline unsigned velocity_lookup_in(const propload_rt_table* t,
                                                           const LookupTable& table, unsigned* hints,
                                                           double pitch, double u, double v,
                                                           double w, double n, double diameter,
                                                           double coeff[6]) {
-    const double nd = n * diameter, inverse_nd = 1.0 / nd;
-    if (!std::isfinite(nd) || !std::isfinite(inverse_nd)) { // also 0, NaN, subnormal
+    double inverse_nd;
+    if (!inverse_of_nd(n, diameter, inverse_nd)) {
         fill_nan(coeff, 6);
         return PROPLOAD_RT_NAN(0) | PROPLOAD_RT_NAN(2);
     }
@@ -155,9 +163,9 @@ PROPLOAD_RT_OUT_OF_LINE unsigned velocity_lookup(const propload_rt_table* t, uns
                                                            double diameter, double coeff[6]) {
     const LookupTable* table = t ? t->mirror_plane_steady : nullptr;
     if (!table || !coeff) return false;
-    const double nd = n * diameter, inverse_nd = 1.0 / nd;
+    double inverse_nd;
     propload::rt::WindDirection wind;
-    if (!(std::isfinite(nd) && std::isfinite(inverse_nd)) ||
+    if (!inverse_of_nd(n, diameter, inverse_nd) ||
         !propload::rt::regular_wind_of_velocity(u, v, w, inverse_nd, wind))
         return false;
     const double x[3] = {wind.j_axial, pitch, wind.j_cross};
