@@ -1,6 +1,8 @@
 #include "airfoil_set.hpp"
 
+#include <algorithm>
 #include <cassert>
+#include <limits>
 
 namespace propload {
 
@@ -40,6 +42,22 @@ SectionCoefficients AirfoilSet::AtRadius::blended(double alpha_b_rad) const {
         sum.drag_slope += weights_[i] * c.drag_slope;
     }
     return sum;
+}
+
+LiftSignRun AirfoilSet::AtRadius::lift_sign_run(double alpha_b_rad) const {
+    if (only_) return only_->lift_sign_run(alpha_b_rad);
+    LiftSignRun overlap{0.0, -std::numeric_limits<double>::infinity(),
+                        std::numeric_limits<double>::infinity()};
+    for (std::size_t i = 0; i < weights_.size(); ++i) {
+        if (weights_[i] == 0.0) continue;
+        const auto run = set_->sections_[i].polar.lift_sign_run(alpha_b_rad);
+        if (weights_[i] < 0.0 || run.sign == 0.0 ||
+            (overlap.sign != 0.0 && run.sign != overlap.sign))
+            return {};
+        overlap = {run.sign, std::max(overlap.low_rad, run.low_rad),
+                   std::min(overlap.high_rad, run.high_rad)};
+    }
+    return overlap.sign != 0.0 ? overlap : LiftSignRun{};
 }
 
 } // namespace propload

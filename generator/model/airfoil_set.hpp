@@ -29,6 +29,10 @@ class AirfoilSet {
             return {c.lift, c.drag};
         }
 
+        // The run of cL's sign holding alpha_b (Polar::lift_sign_run). Of a blend, the overlap of
+        // its polars' runs where every weight is >= 0 and all runs have one sign; else no run.
+        LiftSignRun lift_sign_run(double alpha_b_rad) const;
+
       private:
         friend class AirfoilSet;
         SectionCoefficients blended(double alpha_b_rad) const;

@@ -80,6 +80,26 @@ bool CubicSpline::build_index_map(std::size_t count) {
     return true;
 }
 
+CubicSpline::Bounds CubicSpline::bounds_in_cell(std::size_t i) const {
+    const auto& [c0, c1, c2, c3] = cell_polynomials_[i];
+    const double h = x_[i + 1] - x_[i];
+    const auto value = [&](double d) { return c0 + d * (c1 + d * (c2 + d * c3)); };
+    Bounds bounds{std::min(c0, value(h)), std::max(c0, value(h))};
+    const auto include = [&](double d) {
+        if (!(d > 0.0 && d < h)) return;
+        bounds.low = std::min(bounds.low, value(d));
+        bounds.high = std::max(bounds.high, value(d));
+    };
+    // turning points: c1 + 2 c2 d + 3 c3 d^2 = 0
+    if (c3 == 0.0) {
+        if (c2 != 0.0) include(-c1 / (2.0 * c2));
+    } else if (const double discriminant = c2 * c2 - 3.0 * c3 * c1; discriminant >= 0.0) {
+        include((-c2 + std::sqrt(discriminant)) / (3.0 * c3));
+        include((-c2 - std::sqrt(discriminant)) / (3.0 * c3));
+    }
+    return bounds;
+}
+
 std::size_t CubicSpline::bisect(double x) const {
     const auto above = std::upper_bound(x_.begin() + 1, x_.end() - 1, x);
     return static_cast<std::size_t>(above - x_.begin()) - 1;

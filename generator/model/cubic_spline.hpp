@@ -30,6 +30,15 @@ class CubicSpline {
     inline std::size_t cell(double x) const;
     inline Sample value_and_slope_in_cell(std::size_t i, double x) const;
 
+    // The least and the greatest value on cell i, [x_i, x_{i+1}]: at its ends and at the cubic's
+    // turning points inside it.
+    struct Bounds {
+        double low, high;
+    };
+    Bounds bounds_in_cell(std::size_t i) const;
+    std::size_t cell_count() const { return cell_polynomials_.size(); }
+    double knot(std::size_t i) const { return x_[i]; }
+
     double front_x() const { return x_.front(); }
     double back_x() const { return x_.back(); }
     bool empty() const { return x_.empty(); }

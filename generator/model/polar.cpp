@@ -18,7 +18,34 @@ double Polar::wrap_to_circle(double alpha) {
 Polar::Polar(PolarTable table)
     : table_(std::move(table)), lift_(table_.alpha_rad, table_.lift),
       drag_(table_.alpha_rad, table_.drag),
-      covers_full_circle_(table_.alpha_rad.back() - table_.alpha_rad.front() >= 2.0 * pi - 1e-9) {}
+      covers_full_circle_(table_.alpha_rad.back() - table_.alpha_rad.front() >= 2.0 * pi - 1e-9) {
+    // Each cell's sign, then runs of cells of one sign.
+    const std::size_t cells = lift_.cell_count();
+    for (std::size_t i = 0; i < cells; ++i) {
+        const auto lift = lift_.bounds_in_cell(i);
+        const bool drag_positive = drag_.bounds_in_cell(i).low >= 0.0;
+        const double sign = !drag_positive                  ? 0.0
+                            : lift.low > lift_sign_margin   ? 1.0
+                            : lift.high < -lift_sign_margin ? -1.0
+                                                            : 0.0;
+        lift_sign_runs_.push_back({sign, lift_.knot(i), lift_.knot(i + 1)});
+    }
+    for (std::size_t first = 0, last; first < cells; first = last) {
+        for (last = first + 1;
+             last < cells && lift_sign_runs_[last].sign == lift_sign_runs_[first].sign;)
+            ++last;
+        for (std::size_t i = first; i < last; ++i)
+            lift_sign_runs_[i] = {lift_sign_runs_[first].sign, lift_.knot(first), lift_.knot(last)};
+    }
+}
+
+LiftSignRun Polar::lift_sign_run(double alpha_b_rad) const {
+    const double alpha = alpha_b_rad;
+    if (!(alpha >= -pi && alpha < unwrapped_high && alpha > lift_.front_x() &&
+          alpha < lift_.back_x()))
+        return {};
+    return lift_sign_runs_[lift_.cell(alpha)];
+}
 
 SectionCoefficients Polar::at(double alpha_b_rad) const {
     double alpha = wrap_to_circle(alpha_b_rad);

@@ -28,6 +28,15 @@ struct LiftDrag {
     double lift, drag;
 };
 
+// A run of a polar's cells over which cL keeps one sign, by more than lift_sign_margin, and
+// cD >= 0: the section solver's scan finds no root on one side of phi0 while the angle of attack
+// stays in it (solve_section).
+struct LiftSignRun {
+    double sign = 0.0; // +1 or -1; 0: no run at that angle
+    double low_rad = 0.0, high_rad = 0.0;
+};
+inline constexpr double lift_sign_margin = 1e-6;
+
 class Polar {
   public:
     explicit Polar(PolarTable table);
@@ -41,6 +50,10 @@ class Polar {
     // them at every step.
     inline LiftDrag lift_drag_at(double alpha_b_rad) const;
 
+    // The run holding alpha_b, for an angle inside the table (no wrap, no continuation beyond
+    // its ends); elsewhere no run.
+    LiftSignRun lift_sign_run(double alpha_b_rad) const;
+
     const PolarTable& table() const { return table_; }
 
   private:
@@ -52,6 +65,7 @@ class Polar {
     PolarTable table_;
     CubicSpline lift_, drag_;
     bool covers_full_circle_;
+    std::vector<LiftSignRun> lift_sign_runs_; // per cell of the table
 };
 
 LiftDrag Polar::lift_drag_at(double alpha_b_rad) const {

@@ -215,6 +215,18 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     const auto [at_phi0, phi0_is_sign] = scanned(phi0, sin_at[0], cos_at[0]);
     double previous[2] = {at_phi0, at_phi0};
     bool previous_is_sign[2] = {phi0_is_sign, phi0_is_sign};
+    // With d = phi - phi0, R = V (T1 - F T2) (PhiResidual::sign_without_tip_loss). On the side
+    // where sin d has the sign opposite to cL's, T1 and -F T2 both have cL's sign while cL keeps
+    // it, cD >= 0 and cos d > 0: that side has no root while the angle of attack
+    // alpha_b = theta - phi stays in the polar's run of cL's sign (LiftSignRun). There the scan
+    // steps the sines and cosines as elsewhere but evaluates neither the polar nor R, and finds
+    // the same roots, bit for bit.
+    const double alpha0 = geometry.theta_rad - phi0;
+    const LiftSignRun run = airfoil.lift_sign_run(alpha0); // eq. 2.2
+    const int quiet_side = run.sign > 0.0 ? 1 : 0; // cL > 0: the side d < 0, where alpha_b grows
+    const double quiet_extent = run.sign > 0.0 ? run.high_rad - alpha0 : alpha0 - run.low_rad;
+    const int quiet_steps =
+        run.sign == 0.0 ? 0 : static_cast<int>(std::min(quiet_extent, pi / 3.0) / scan_step);
     constexpr int steps = 180;
     // Empty at the start of every step (a step that finds a root returns). Declared out of the
     // loop: constructed in it, the empty optional's storage was cleared at every step (GCC: a
@@ -229,6 +241,11 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             const double s = sin_at[side], c = cos_at[side];
             sin_at[side] = s * step_cos + direction * c * step_sin;
             cos_at[side] = c * step_cos - direction * s * step_sin;
+            if (side == quiet_side && k <= quiet_steps) {
+                previous[side] = run.sign;
+                previous_is_sign[side] = true;
+                continue;
+            }
             auto [rb, b_is_sign] = scanned(b, sin_at[side], cos_at[side]);
             double ra = previous[side];
             const bool a_is_sign = previous_is_sign[side];

@@ -5,6 +5,7 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -95,4 +96,37 @@ BOOST_AUTO_TEST_CASE(cell_is_the_one_holding_x) {
             BOOST_TEST(spline.cell(v) == expected(v), "x = " << v);
         }
     }
+}
+
+// A cell's bounds hold every value of the spline on the cell, sampled densely, and are reached
+// there (to the sampling's resolution): through data with turning points inside cells.
+BOOST_AUTO_TEST_CASE(cell_bounds_hold_the_cell_and_are_reached) {
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> value(-1.0, 1.0), gap(0.1, 1.0);
+    std::vector<double> x{0.0}, y{value(random)};
+    for (int k = 1; k < 40; ++k) {
+        x.push_back(x.back() + gap(random));
+        y.push_back(value(random));
+    }
+    const propload::CubicSpline spline(x, y);
+    BOOST_TEST(spline.cell_count() == x.size() - 1);
+    int turning_inside = 0;
+    for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+        const auto bounds = spline.bounds_in_cell(i);
+        double low = 1e300, high = -1e300;
+        for (int j = 0; j <= 4000; ++j) {
+            const double v = spline(x[i] + (x[i + 1] - x[i]) * j / 4000.0);
+            low = std::min(low, v);
+            high = std::max(high, v);
+        }
+        BOOST_TEST_CONTEXT("cell " << i) {
+            BOOST_TEST(bounds.low <= low + 1e-12);
+            BOOST_TEST(bounds.high >= high - 1e-12);
+            BOOST_TEST(bounds.low >= low - 1e-6);
+            BOOST_TEST(bounds.high <= high + 1e-6);
+        }
+        turning_inside +=
+            low < std::min(y[i], y[i + 1]) - 1e-6 || high > std::max(y[i], y[i + 1]) + 1e-6;
+    }
+    BOOST_TEST(turning_inside > 5); // the turning points were tested, not only the ends
 }

@@ -2,9 +2,11 @@
 // covers less than the circle (cL = sin 2a, cD ~ sin^2 a repeat every 180 deg), and the scan's
 // values alone (lift_drag_at) equal to at()'s, bit for bit, at every angle.
 #include "model/polar.hpp"
+#include "test_support.hpp"
 
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -62,4 +64,53 @@ BOOST_AUTO_TEST_CASE(wraps_and_continues_with_period_pi) {
     }
     BOOST_TEST(std::abs(part.at(160.0 * pi / 180.0).lift - std::sin(2.0 * (-20.0) * pi / 180.0)) <
                1e-12);
+}
+
+// A run of cL's sign (Polar::lift_sign_run, the section solver's quiet side): on every bundled
+// polar, at random angles and at the knots, cL sampled densely over the whole run has the run's
+// sign by more than the margin and cD >= 0, the run holds the angle, and it is maximal (the cells
+// just beyond it have no run of the same sign). Angles outside the table have no run.
+BOOST_AUTO_TEST_CASE(runs_of_lift_sign_hold_their_sign_and_are_maximal) {
+    std::mt19937 random(13);
+    int signed_runs[2] = {0, 0};
+    std::vector<Polar> polars{flat_plate(-180.0, 180.0), flat_plate(-20.0, 30.0)};
+    for (const char* name : {"thesis_listing31", "navy5868-9", "beaver", "apc10x7sf", "apce10x5",
+                             "nr640_3blade", "nr640_2blade"}) {
+        for (const auto& section : test::bundled_case(name).airfoils().sections())
+            polars.push_back(section.polar);
+    }
+    for (const auto& polar : polars) {
+        const auto& alpha = polar.table().alpha_rad;
+        std::uniform_real_distribution<double> inside(alpha.front(), alpha.back());
+        std::vector<double> angles{alpha.front() - 0.1, alpha.back() + 0.1};
+        for (int k = 0; k < 300; ++k)
+            angles.push_back(inside(random));
+        for (std::size_t i = 1; i + 1 < alpha.size(); ++i)
+            angles.push_back(alpha[i]);
+        for (const double a : angles) {
+            const auto run = polar.lift_sign_run(a);
+            if (!(a > alpha.front() && a < alpha.back() && a < pi - 1e-9)) {
+                BOOST_TEST(run.sign == 0.0, polar.table().source << " alpha " << a);
+                continue;
+            }
+            if (run.sign == 0.0) continue;
+            ++signed_runs[run.sign > 0.0];
+            BOOST_TEST_CONTEXT(polar.table().source << " alpha " << a) {
+                BOOST_TEST(std::abs(run.sign) == 1.0);
+                BOOST_TEST((run.low_rad <= a && a <= run.high_rad));
+                bool holds = true;
+                for (int j = 0; j <= 2000; ++j) {
+                    const auto c =
+                        polar.at(run.low_rad + (run.high_rad - run.low_rad) * j / 2000.0);
+                    holds = holds && run.sign * c.lift > lift_sign_margin && c.drag >= 0.0;
+                }
+                BOOST_TEST(holds);
+                for (const double beyond :
+                     {std::nextafter(run.low_rad, -10.0), std::nextafter(run.high_rad, 10.0)})
+                    BOOST_TEST(polar.lift_sign_run(beyond).sign != run.sign);
+            }
+        }
+    }
+    BOOST_TEST(signed_runs[0] > 100); // runs of both signs were checked
+    BOOST_TEST(signed_runs[1] > 100);
 }

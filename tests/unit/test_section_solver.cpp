@@ -56,6 +56,9 @@ double angular_distance(double a, double b) {
 
 } // namespace
 
+// Up to alpha 50 deg: at 60-75 deg a few sections of the APC 10x7 SF (J 0.9, x 0.3) have two
+// roots within one scan step, nearer than the one the 1 deg scan finds (README, "Section
+// solver"), for the solver of every version so far.
 BOOST_AUTO_TEST_CASE(solution_satisfies_equations_and_rule) {
     long checked = 0, multiple = 0;
     for (const char* name : {"navy5868-9", "apc10x7sf", "beaver"}) {
@@ -63,7 +66,7 @@ BOOST_AUTO_TEST_CASE(solution_satisfies_equations_and_rule) {
         const double R = p.geometry().tip_radius_m;
         for (const double J : {0.0, 0.4, 0.9, 1.6}) {
             for (const double pitch_deg : {0.0, 15.0, 35.0}) {
-                for (const double alpha_deg : {0.0, 30.0}) {
+                for (const double alpha_deg : {0.0, 30.0, 50.0}) {
                     for (const double x : {0.3, 0.55, 0.8, 0.95}) {
                         for (const double gamma : {0.0, 2.0}) {
                             const OperatingPoint op{J, pitch_deg * test::deg, alpha_deg * test::deg,
