@@ -32,6 +32,11 @@ class AirfoilSet {
         // The run of cL's sign holding alpha_b (Polar::lift_sign_run). Of a blend, the overlap of
         // its polars' runs where every weight is >= 0 and all runs have one sign; else no run.
         LiftSignRun lift_sign_run(double alpha_b_rad) const;
+        // Polar::visit_cells_from, for a set of one polar; a blend visits no cell.
+        template <class Visit>
+        void visit_cells_from(double alpha_b_rad, double direction, Visit&& visit) const {
+            if (only_) only_->visit_cells_from(alpha_b_rad, direction, visit);
+        }
 
       private:
         friend class AirfoilSet;

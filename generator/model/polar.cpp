@@ -19,12 +19,14 @@ Polar::Polar(PolarTable table)
     : table_(std::move(table)), lift_(table_.alpha_rad, table_.lift),
       drag_(table_.alpha_rad, table_.drag),
       covers_full_circle_(table_.alpha_rad.back() - table_.alpha_rad.front() >= 2.0 * pi - 1e-9) {
-    // Each cell's sign, then runs of cells of one sign.
+    // Each cell's bounds and sign, then runs of cells of one sign.
     const std::size_t cells = lift_.cell_count();
     for (std::size_t i = 0; i < cells; ++i) {
         const auto lift = lift_.bounds_in_cell(i);
-        const bool drag_positive = drag_.bounds_in_cell(i).low >= 0.0;
-        const double sign = !drag_positive                  ? 0.0
+        const auto drag = drag_.bounds_in_cell(i);
+        cell_bounds_.push_back(
+            {lift_.knot(i), lift_.knot(i + 1), lift.low, lift.high, drag.low, drag.high});
+        const double sign = drag.low < 0.0                  ? 0.0
                             : lift.low > lift_sign_margin   ? 1.0
                             : lift.high < -lift_sign_margin ? -1.0
                                                             : 0.0;
@@ -40,11 +42,8 @@ Polar::Polar(PolarTable table)
 }
 
 LiftSignRun Polar::lift_sign_run(double alpha_b_rad) const {
-    const double alpha = alpha_b_rad;
-    if (!(alpha >= -pi && alpha < unwrapped_high && alpha > lift_.front_x() &&
-          alpha < lift_.back_x()))
-        return {};
-    return lift_sign_runs_[lift_.cell(alpha)];
+    if (!inside_unwrapped(alpha_b_rad)) return {};
+    return lift_sign_runs_[lift_.cell(alpha_b_rad)];
 }
 
 SectionCoefficients Polar::at(double alpha_b_rad) const {

@@ -3,6 +3,7 @@
 // interpolated by natural cubic splines (thesis sec. 3.3). Angles in radians.
 #include "cubic_spline.hpp"
 
+#include <cstddef>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -37,6 +38,13 @@ struct LiftSignRun {
 };
 inline constexpr double lift_sign_margin = 1e-6;
 
+// One cell of a polar's table, [low_rad, high_rad], and the least and greatest cL and cD on it
+// (CubicSpline::bounds_in_cell).
+struct PolarCellBounds {
+    double low_rad, high_rad;
+    double lift_low, lift_high, drag_low, drag_high;
+};
+
 class Polar {
   public:
     explicit Polar(PolarTable table);
@@ -53,6 +61,11 @@ class Polar {
     // The run holding alpha_b, for an angle inside the table (no wrap, no continuation beyond
     // its ends); elsewhere no run.
     LiftSignRun lift_sign_run(double alpha_b_rad) const;
+    // Visits the cells from the one holding alpha_b (inside the table, as lift_sign_run) towards
+    // increasing angles (direction > 0) or decreasing ones, until visit(const PolarCellBounds&)
+    // returns false or the table ends.
+    template <class Visit>
+    void visit_cells_from(double alpha_b_rad, double direction, Visit&& visit) const;
 
     const PolarTable& table() const { return table_; }
 
@@ -65,20 +78,36 @@ class Polar {
     PolarTable table_;
     CubicSpline lift_, drag_;
     bool covers_full_circle_;
-    std::vector<LiftSignRun> lift_sign_runs_; // per cell of the table
+    bool inside_unwrapped(double alpha) const {
+        return alpha >= -std::numbers::pi && alpha < unwrapped_high && alpha > lift_.front_x() &&
+               alpha < lift_.back_x();
+    }
+
+    std::vector<PolarCellBounds> cell_bounds_; // per cell of the table
+    std::vector<LiftSignRun> lift_sign_runs_;  // per cell of the table
 };
 
 LiftDrag Polar::lift_drag_at(double alpha_b_rad) const {
     // at()'s common case: an angle that needs no wrap, inside the table's range.
     const double alpha = alpha_b_rad;
-    if (alpha >= -std::numbers::pi && alpha < unwrapped_high && alpha > lift_.front_x() &&
-        alpha < lift_.back_x()) {
+    if (inside_unwrapped(alpha)) {
         const std::size_t i = lift_.cell(alpha);
         return {lift_.value_and_slope_in_cell(i, alpha).value,
                 drag_.value_and_slope_in_cell(i, alpha).value};
     }
     const auto c = at(alpha);
     return {c.lift, c.drag};
+}
+
+template <class Visit>
+void Polar::visit_cells_from(double alpha_b_rad, double direction, Visit&& visit) const {
+    if (!inside_unwrapped(alpha_b_rad)) return;
+    const std::ptrdiff_t step = direction > 0.0 ? 1 : -1;
+    const auto cells = static_cast<std::ptrdiff_t>(cell_bounds_.size());
+    for (auto i = static_cast<std::ptrdiff_t>(lift_.cell(alpha_b_rad)); i >= 0 && i < cells;
+         i += step) {
+        if (!visit(cell_bounds_[i])) return;
+    }
 }
 
 } // namespace propload

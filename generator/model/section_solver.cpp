@@ -1,7 +1,9 @@
 #include "section_solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <utility>
@@ -14,6 +16,8 @@ constexpr double pi = std::numbers::pi;
 constexpr double scan_step = pi / 180.0;
 constexpr double trivial_tolerance = 1e-12; // eq. 3.2 on lambda_p^2
 constexpr double newton_converged_step = 1e-9;
+// What a certified step of the scan keeps of s R / V at least: far above the round-off of R.
+constexpr double certified_slack = 1e-9;
 
 // The one-unknown residual in phi and what follows from it.
 class PhiResidual {
@@ -95,6 +99,7 @@ class PhiResidual {
 
     // sin and cos of phi0 = atan2(lambda_x, lambda_t)
     double sin_phi0() const { return sin_phi0_; }
+    double quarter_sigma() const { return 0.25 * geometry_.solidity; }
     double cos_phi0() const { return cos_phi0_; }
 
     bool valid(const Value& v) const {
@@ -185,6 +190,54 @@ bool sign_change(double a, double b) {
     return (a <= 0.0 && b >= 0.0) || (a >= 0.0 && b <= 0.0);
 }
 
+// Steps certified on either side of phi0: cos d >= 1/2.
+constexpr double max_certified = pi / 3.0;
+constexpr int max_certified_steps = 60;
+
+// sin and cos of k scan steps, k <= max_certified_steps.
+const std::array<SinCos, max_certified_steps + 1>& scan_offsets() {
+    static const auto offsets = [] {
+        std::array<SinCos, max_certified_steps + 1> table;
+        for (int k = 0; k <= max_certified_steps; ++k)
+            table[k] = {std::sin(k * scan_step), std::cos(k * scan_step)};
+        return table;
+    }();
+    return offsets;
+}
+
+// The scan steps on the side of phi0 where sin d has cL's sign (the side that carries the root)
+// over which R keeps cL's sign: with s that sign, s R / V = s T1 - F s T2 (PhiResidual::
+// sign_without_tip_loss) is at least sigma/4 (|cL| cos d - cD |sin d|) - |sin phi| |sin d|, and
+// |sin phi| <= |sin phi0| + |sin d|. The least |cL| and the greatest cD over the angles of attack
+// the steps reach come from the polar's cells (Polar::visit_cells_from), visited from alpha0
+// outwards. Every point of those steps has R of the sign at phi0, so the scan finds no sign
+// change there and needs neither polar nor R.
+int loaded_side_steps(const PhiResidual& residual, const AirfoilSet::AtRadius& airfoil,
+                      double alpha0, double sign) {
+    const auto& offsets = scan_offsets();
+    const double abs_sin_phi0 = std::abs(residual.sin_phi0());
+    const double quarter_sigma = residual.quarter_sigma();
+    const double direction = -sign; // alpha_b = theta - phi falls where d has cL's sign
+    double lift_low = std::numeric_limits<double>::infinity(), drag_high = 0.0;
+    int steps = 0;
+    airfoil.visit_cells_from(alpha0, direction, [&](const PolarCellBounds& cell) {
+        lift_low = std::min(lift_low, sign > 0.0 ? cell.lift_low : -cell.lift_high);
+        drag_high = std::max(drag_high, cell.drag_high);
+        if (!(lift_low > lift_sign_margin) || cell.drag_low < 0.0) return false;
+        const double reach = std::min(
+            direction > 0.0 ? cell.high_rad - alpha0 : alpha0 - cell.low_rad, max_certified);
+        for (int k = steps + 1; k * scan_step <= reach; ++k) {
+            const auto [sin_d, cos_d] = offsets[k];
+            const double slack = quarter_sigma * (lift_low * cos_d - drag_high * sin_d) -
+                                 (abs_sin_phi0 + sin_d) * sin_d;
+            if (!(slack > certified_slack)) return false;
+            steps = k;
+        }
+        return reach < max_certified;
+    });
+    return steps;
+}
+
 } // namespace
 
 SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet::AtRadius& airfoil,
@@ -226,7 +279,9 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     const int quiet_side = run.sign > 0.0 ? 1 : 0; // cL > 0: the side d < 0, where alpha_b grows
     const double quiet_extent = run.sign > 0.0 ? run.high_rad - alpha0 : alpha0 - run.low_rad;
     const int quiet_steps =
-        run.sign == 0.0 ? 0 : static_cast<int>(std::min(quiet_extent, pi / 3.0) / scan_step);
+        run.sign == 0.0 ? 0 : static_cast<int>(std::min(quiet_extent, max_certified) / scan_step);
+    const int loaded_steps =
+        run.sign == 0.0 ? 0 : loaded_side_steps(residual, airfoil, alpha0, run.sign);
     constexpr int steps = 180;
     // Empty at the start of every step (a step that finds a root returns). Declared out of the
     // loop: constructed in it, the empty optional's storage was cleared at every step (GCC: a
@@ -241,7 +296,7 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             const double s = sin_at[side], c = cos_at[side];
             sin_at[side] = s * step_cos + direction * c * step_sin;
             cos_at[side] = c * step_cos - direction * s * step_sin;
-            if (side == quiet_side && k <= quiet_steps) {
+            if (k <= (side == quiet_side ? quiet_steps : loaded_steps)) {
                 previous[side] = run.sign;
                 previous_is_sign[side] = true;
                 continue;

@@ -114,3 +114,51 @@ BOOST_AUTO_TEST_CASE(runs_of_lift_sign_hold_their_sign_and_are_maximal) {
     BOOST_TEST(signed_runs[0] > 100); // runs of both signs were checked
     BOOST_TEST(signed_runs[1] > 100);
 }
+
+// visit_cells_from visits the cells from the one holding the angle, one after the other in the
+// direction asked, to the table's end; each cell's bounds hold cL and cD sampled densely on it.
+BOOST_AUTO_TEST_CASE(cells_are_visited_in_order_with_their_bounds) {
+    const auto& polar = test::bundled_case("thesis_listing31").airfoils().sections()[0].polar;
+    const auto& alpha = polar.table().alpha_rad;
+    std::mt19937 random(17);
+    std::uniform_real_distribution<double> inside(alpha.front(), alpha.back());
+    for (int k = 0; k < 50; ++k) {
+        const double a = inside(random);
+        for (const double direction : {1.0, -1.0}) {
+            std::vector<PolarCellBounds> visited;
+            polar.visit_cells_from(a, direction, [&](const PolarCellBounds& cell) {
+                visited.push_back(cell);
+                return true;
+            });
+            BOOST_TEST_CONTEXT("alpha " << a << " direction " << direction) {
+                BOOST_TEST_REQUIRE(!visited.empty());
+                BOOST_TEST((visited.front().low_rad <= a && a < visited.front().high_rad));
+                BOOST_TEST((direction > 0.0 ? visited.back().high_rad == alpha.back()
+                                            : visited.back().low_rad == alpha.front()));
+                for (std::size_t i = 0; i < visited.size(); ++i) {
+                    const auto& cell = visited[i];
+                    if (i > 0) {
+                        BOOST_TEST((direction > 0.0 ? cell.low_rad == visited[i - 1].high_rad
+                                                    : cell.high_rad == visited[i - 1].low_rad));
+                    }
+                    for (int j = 0; j <= 200; ++j) {
+                        const auto c =
+                            polar.at(cell.low_rad + (cell.high_rad - cell.low_rad) * j / 200.0);
+                        BOOST_TEST(
+                            (cell.lift_low <= c.lift + 1e-12 && c.lift <= cell.lift_high + 1e-12));
+                        BOOST_TEST(
+                            (cell.drag_low <= c.drag + 1e-12 && c.drag <= cell.drag_high + 1e-12));
+                    }
+                }
+            }
+            int count = 0;
+            polar.visit_cells_from(a, direction,
+                                   [&](const PolarCellBounds&) { return ++count < 3; });
+            BOOST_TEST(count == std::min<int>(3, static_cast<int>(visited.size())));
+        }
+    }
+    int outside = 0;
+    polar.visit_cells_from(alpha.back() + 0.1, 1.0,
+                           [&](const PolarCellBounds&) { return ++outside; });
+    BOOST_TEST(outside == 0);
+}
