@@ -85,8 +85,8 @@ class PhiResidual {
     // sign, so has R whatever F: the scan, which needs only the sign, then takes it from the polar
     // alone, without the tip loss (all of its steps but those next to a root). The margin keeps
     // away from signs that round-off in R could turn. Returns +1 or -1, or 0 where F decides.
-    double sign_without_tip_loss(double s, double c, LiftDrag coeff) const {
-        const double sin_d = s * cos_phi0_ - c * sin_phi0_, cos_d = c * cos_phi0_ + s * sin_phi0_;
+    // At phi = phi0 + d, given sin phi, sin d and cos d.
+    double sign_without_tip_loss(double s, double sin_d, double cos_d, LiftDrag coeff) const {
         const double quarter_sigma = 0.25 * geometry_.solidity;
         const double t1 = quarter_sigma * (coeff.lift * cos_d - coeff.drag * sin_d);
         const double t2 = std::abs(s) * sin_d;
@@ -190,15 +190,16 @@ bool sign_change(double a, double b) {
     return (a <= 0.0 && b >= 0.0) || (a >= 0.0 && b <= 0.0);
 }
 
+// The scan's points: k scan steps on either side of phi0, k < scan_steps (half the circle).
+constexpr int scan_steps = 181;
 // Steps certified on either side of phi0: cos d >= 1/2.
 constexpr double max_certified = pi / 3.0;
-constexpr int max_certified_steps = 60;
 
-// sin and cos of k scan steps, k <= max_certified_steps.
-const std::array<SinCos, max_certified_steps + 1>& scan_offsets() {
+// sin and cos of k scan steps, k < scan_steps.
+const std::array<SinCos, scan_steps>& scan_offsets() {
     static const auto offsets = [] {
-        std::array<SinCos, max_certified_steps + 1> table;
-        for (int k = 0; k <= max_certified_steps; ++k)
+        std::array<SinCos, scan_steps> table;
+        for (int k = 0; k < scan_steps; ++k)
             table[k] = {std::sin(k * scan_step), std::cos(k * scan_step)};
         return table;
     }();
@@ -254,66 +255,68 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
             SectionStatus::no_flow};
     }
     const double phi0 = std::atan2(inflow.axial, inflow.tangential);
-    // sin and cos at the scan points, stepped by rotation through +-scan_step (also those of a
-    // bracket's lower end, from which the root's refinement rotates its own)
-    const double step_sin = std::sin(scan_step), step_cos = std::cos(scan_step);
-    double sin_at[2] = {residual.sin_phi0(), residual.sin_phi0()};
-    double cos_at[2] = {residual.cos_phi0(), residual.cos_phi0()};
-    // R at the last scan point of each side, or only its sign (PhiResidual::sign_without_tip_loss)
-    const auto scanned = [&](double phi, double s, double c) {
-        const auto coeff = residual.lift_drag_at(phi);
-        const double sign = residual.sign_without_tip_loss(s, c, coeff);
-        return std::pair{sign != 0.0 ? sign : residual.residual_only(s, c, coeff), sign != 0.0};
+    const double sin_phi0 = residual.sin_phi0(), cos_phi0 = residual.cos_phi0();
+    // The scan point k steps from phi0 on a side: phi = phi0 + d, d = +-k scan_step, its sine and
+    // cosine by angle addition from those of d (also those of a bracket's lower end, from which
+    // the root's refinement rotates its own).
+    const auto& offsets = scan_offsets();
+    struct ScanPoint {
+        double phi, sin_d, cos_d, sin, cos;
     };
-    const auto [at_phi0, phi0_is_sign] = scanned(phi0, sin_at[0], cos_at[0]);
+    const auto point_at = [&](int k, double direction) {
+        const double sin_d = direction * offsets[k].sin, cos_d = offsets[k].cos;
+        return ScanPoint{phi0 + direction * k * scan_step, sin_d, cos_d,
+                         sin_phi0 * cos_d + cos_phi0 * sin_d, cos_phi0 * cos_d - sin_phi0 * sin_d};
+    };
+    // R at a scan point, or only its sign (PhiResidual::sign_without_tip_loss)
+    const auto scanned = [&](const ScanPoint& p, const LiftDrag& coeff) {
+        const double sign = residual.sign_without_tip_loss(p.sin, p.sin_d, p.cos_d, coeff);
+        return std::pair{sign != 0.0 ? sign : residual.residual_only(p.sin, p.cos, coeff),
+                         sign != 0.0};
+    };
+    const auto [at_phi0, phi0_is_sign] = scanned(point_at(0, 1.0), residual.lift_drag_at(phi0));
+    // R or its sign at the last scan point of each side
     double previous[2] = {at_phi0, at_phi0};
     bool previous_is_sign[2] = {phi0_is_sign, phi0_is_sign};
     // With d = phi - phi0, R = V (T1 - F T2) (PhiResidual::sign_without_tip_loss). On the side
     // where sin d has the sign opposite to cL's, T1 and -F T2 both have cL's sign while cL keeps
     // it, cD >= 0 and cos d > 0: that side has no root while the angle of attack
-    // alpha_b = theta - phi stays in the polar's run of cL's sign (LiftSignRun). There the scan
-    // steps the sines and cosines as elsewhere but evaluates neither the polar nor R, and finds
-    // the same roots, bit for bit.
+    // alpha_b = theta - phi stays in the polar's run of cL's sign (LiftSignRun). On the other
+    // side the first steps are certified from the polar's cell bounds (loaded_side_steps). The
+    // scan evaluates neither the polar nor R at those steps: R there has its sign at phi0.
     const double alpha0 = geometry.theta_rad - phi0;
     const LiftSignRun run = airfoil.lift_sign_run(alpha0); // eq. 2.2
     const int quiet_side = run.sign > 0.0 ? 1 : 0; // cL > 0: the side d < 0, where alpha_b grows
     const double quiet_extent = run.sign > 0.0 ? run.high_rad - alpha0 : alpha0 - run.low_rad;
-    const int quiet_steps =
-        run.sign == 0.0 ? 0 : static_cast<int>(std::min(quiet_extent, max_certified) / scan_step);
-    const int loaded_steps =
-        run.sign == 0.0 ? 0 : loaded_side_steps(residual, airfoil, alpha0, run.sign);
-    constexpr int steps = 180;
+    int certified[2] = {0, 0};
+    if (run.sign != 0.0) {
+        certified[quiet_side] = static_cast<int>(std::min(quiet_extent, max_certified) / scan_step);
+        certified[1 - quiet_side] = loaded_side_steps(residual, airfoil, alpha0, run.sign);
+    }
     // Empty at the start of every step (a step that finds a root returns). Declared out of the
     // loop: constructed in it, the empty optional's storage was cleared at every step (GCC: a
     // string instruction of 15 words; the generator's grid was 6 % slower, its roots lying 11
     // steps from phi0 on average at large cross-flow).
     std::optional<Root> found;
-    for (int k = 1; k <= steps; ++k) {
+    for (int k = 1; k < scan_steps; ++k) {
         for (int side = 0; side < 2; ++side) {
+            if (k <= certified[side]) continue;
             const double direction = side == 0 ? 1.0 : -1.0;
-            const double a = phi0 + direction * (k - 1) * scan_step;
-            const double b = phi0 + direction * k * scan_step;
-            const double s = sin_at[side], c = cos_at[side];
-            sin_at[side] = s * step_cos + direction * c * step_sin;
-            cos_at[side] = c * step_cos - direction * s * step_sin;
-            if (k <= (side == quiet_side ? quiet_steps : loaded_steps)) {
-                previous[side] = run.sign;
-                previous_is_sign[side] = true;
-                continue;
-            }
-            auto [rb, b_is_sign] = scanned(b, sin_at[side], cos_at[side]);
+            const ScanPoint b = point_at(k, direction);
+            const auto coeff_b = residual.lift_drag_at(b.phi);
+            auto [rb, b_is_sign] = scanned(b, coeff_b);
             double ra = previous[side];
             const bool a_is_sign = previous_is_sign[side];
             previous[side] = rb;
             previous_is_sign[side] = b_is_sign;
             if (!sign_change(ra, rb)) continue;
             // The bracket's ends with their values, for the first secant step.
-            if (a_is_sign) ra = residual.residual_only(s, c, residual.lift_drag_at(a));
-            if (b_is_sign)
-                rb = residual.residual_only(sin_at[side], cos_at[side], residual.lift_drag_at(b));
-            const Root root =
-                a < b ? refine_root(residual, {a, b, ra, rb}, {s, c})
-                      : refine_root(residual, {b, a, rb, ra}, {sin_at[side], cos_at[side]});
+            const ScanPoint a = point_at(k - 1, direction);
+            if (a_is_sign) ra = residual.residual_only(a.sin, a.cos, residual.lift_drag_at(a.phi));
+            if (b_is_sign) rb = residual.residual_only(b.sin, b.cos, coeff_b);
+            const Root root = a.phi < b.phi
+                                  ? refine_root(residual, {a.phi, b.phi, ra, rb}, {a.sin, a.cos})
+                                  : refine_root(residual, {b.phi, a.phi, rb, ra}, {b.sin, b.cos});
             if (!residual.valid(root.at_root)) continue;
             const double phi = root.at_root.state.phi;
             if (!found || std::abs(phi - phi0) < std::abs(found->at_root.state.phi - phi0))
