@@ -11,7 +11,7 @@
 // - the trapezoidal rule with doubling, which converges geometrically for a smooth periodic
 //   integrand, handed to adaptive Simpson where it does not converge (a section changing
 //   solution branch, deep stall), so that only such rings are refined locally; Simpson starts
-//   from the trapezoid's nodes, which are its first two levels;
+//   from the trapezoid's nodes, which are its first three levels;
 // - or adaptive Simpson throughout (the thesis's eqs. 3.10-3.11 with r and gamma exchanged).
 //
 // Error control: adaptive Simpson (Algorithm 2) checks each component j against tol * |f_j|_1,
@@ -145,10 +145,15 @@ bool accepted(const Vec& coarse, const Vec& left, const Vec& right, double budge
 template <class Vec, class Magnitudes, class F>
 Vec simpson_refine(F& f, double a, double b, const Vec& fa, const Vec& fm, const Vec& fb,
                    const Vec& whole, double length, const Magnitudes& l1, double tolerance,
-                   int depth, Magnitudes& unresolved) {
+                   int depth, Magnitudes& unresolved);
+
+// One panel [a, b] of Algorithm 2 whose value `whole` (eq. 3.5) and f at its quarter points, fl
+// and fr, are known: accepted as the sum of its halves (eq. 3.9), else each half refined.
+template <class Vec, class Magnitudes, class F>
+Vec simpson_halves(F& f, double a, double b, const Vec& fa, const Vec& fl, const Vec& fm,
+                   const Vec& fr, const Vec& fb, const Vec& whole, double length,
+                   const Magnitudes& l1, double tolerance, int depth, Magnitudes& unresolved) {
     const double m = 0.5 * (a + b), h = b - a;
-    const auto fl = f(0.5 * (a + m));
-    const auto fr = f(0.5 * (m + b));
     const auto left = simpson_panel(h / 12.0, fa, fl, fm); // eq. 3.5 on each half
     const auto right = simpson_panel(h / 12.0, fm, fr, fb);
     if (accepted(whole, left, right, h / length, l1, tolerance, 15.0)) // eq. 3.9
@@ -163,6 +168,40 @@ Vec simpson_refine(F& f, double a, double b, const Vec& fa, const Vec& fm, const
            simpson_refine(f, m, b, fm, fr, fb, right, length, l1, tolerance, depth + 1, unresolved);
 }
 
+// The same panel with f at its quarter points still to evaluate.
+template <class Vec, class Magnitudes, class F>
+Vec simpson_refine(F& f, double a, double b, const Vec& fa, const Vec& fm, const Vec& fb,
+                   const Vec& whole, double length, const Magnitudes& l1, double tolerance,
+                   int depth, Magnitudes& unresolved) {
+    const double m = 0.5 * (a + b);
+    const auto fl = f(0.5 * (a + m));
+    const auto fr = f(0.5 * (m + b));
+    return simpson_halves(f, a, b, fa, fl, fm, fr, fb, whole, length, l1, tolerance, depth,
+                          unresolved);
+}
+
+// Composite Simpson's integral of each |f_j| from 2 P + 1 equally spaced nodes (P panels of
+// width h): the magnitudes Algorithm 2 measures errors against.
+template <class Vec>
+auto simpson_magnitudes(const std::vector<Vec>& nodes, double h) {
+    auto l1 = magnitude(zero_like(nodes[0]));
+    for (std::size_t p = 0; 2 * p + 2 < nodes.size(); ++p) {
+        add_magnitude(l1, h / 6.0, nodes[2 * p]);
+        add_magnitude(l1, 4.0 * h / 6.0, nodes[2 * p + 1]);
+        add_magnitude(l1, h / 6.0, nodes[2 * p + 2]);
+    }
+    return l1;
+}
+
+// A component whose error left unresolved at the depth limit exceeds its tolerance.
+template <class Magnitudes>
+void report_unresolved(const Magnitudes& unresolved, const Magnitudes& l1, double tolerance,
+                       IntegrationReport& report) {
+    for (std::size_t j = 0; j < unresolved.size(); ++j) {
+        if (unresolved[j] > tolerance * l1[j]) report.converged = false;
+    }
+}
+
 // Simpson over [a, b] of f from its values at 2 P + 1 equally spaced nodes (P panels): the
 // composite rule when `adapt` is false, else adaptive refinement of every panel (Algorithm 2).
 template <class F, class Vec>
@@ -172,16 +211,12 @@ Vec simpson_from_nodes(F& f, double a, double b, const std::vector<Vec>& nodes, 
     const double h = (b - a) / panels;
     std::vector<Vec> panel_sums(panels);
     Vec total = zero_like(nodes[0]);
-    auto l1 = magnitude(total);
     for (int p = 0; p < panels; ++p) {
         panel_sums[p] = simpson_panel(h / 6.0, nodes[2 * p], nodes[2 * p + 1], nodes[2 * p + 2]);
         total += panel_sums[p];
-        add_magnitude(l1, h / 6.0, nodes[2 * p]);
-        add_magnitude(l1, 4.0 * h / 6.0, nodes[2 * p + 1]);
-        add_magnitude(l1, h / 6.0, nodes[2 * p + 2]);
     }
     if (!adapt) return total;
-    l1 = with_floor(l1);
+    const auto l1 = with_floor(simpson_magnitudes(nodes, h));
     total = zero_like(total);
     auto unresolved = magnitude(total);
     for (int p = 0; p < panels; ++p) {
@@ -189,9 +224,29 @@ Vec simpson_from_nodes(F& f, double a, double b, const std::vector<Vec>& nodes, 
             simpson_refine(f, a + p * h, a + (p + 1) * h, nodes[2 * p], nodes[2 * p + 1],
                            nodes[2 * p + 2], panel_sums[p], b - a, l1, tolerance, 1, unresolved);
     }
-    for (std::size_t j = 0; j < unresolved.size(); ++j) {
-        if (unresolved[j] > tolerance * l1[j]) report.converged = false;
+    report_unresolved(unresolved, l1, tolerance, report);
+    return total;
+}
+
+// Algorithm 2 over [a, b] from f at 4 Q + 1 equally spaced nodes: Q panels whose halves'
+// midpoints are among the nodes, so that a panel accepted at its halves needs no new value (a
+// ring's trapezoid hands over its 65 nodes as 16 such panels; started from their 32 panels,
+// Algorithm 2 evaluated f at 64 more points on every ring handed over).
+template <class F, class Vec>
+Vec simpson_from_nested_nodes(F& f, double a, double b, const std::vector<Vec>& nodes,
+                              double tolerance, IntegrationReport& report) {
+    const int panels = static_cast<int>(nodes.size() / 4);
+    const double width = (b - a) / panels;
+    const auto l1 = with_floor(simpson_magnitudes(nodes, 0.5 * width));
+    Vec total = zero_like(nodes[0]);
+    auto unresolved = magnitude(total);
+    for (int q = 0; q < panels; ++q) {
+        const Vec* v = &nodes[4 * q];
+        const auto whole = simpson_panel(width / 6.0, v[0], v[2], v[4]);
+        total += simpson_halves(f, a + q * width, a + (q + 1) * width, v[0], v[1], v[2], v[3], v[4],
+                                whole, b - a, l1, tolerance, 0, unresolved);
     }
+    report_unresolved(unresolved, l1, tolerance, report);
     return total;
 }
 
@@ -282,8 +337,9 @@ class RingTrapezoid {
     // Doubles the azimuths. Errors are relative to scale (> 0), else to the ring's integral of
     // each |f_j| (as Algorithm 2). At max_azimuth_points the ring is final: if its estimate still
     // exceeds `allowance` it is handed to adaptive Simpson at `tolerance`, which starts from the
-    // trapezoid's nodes (its first two levels: no new solve for its n / 2 panels) and refines only
-    // where the trapezoid did not converge (a section changing solution branch, deep stall).
+    // trapezoid's nodes (its first three levels: n / 4 panels and their halves, no new solve
+    // where a panel is accepted at its halves, simpson_from_nested_nodes) and refines only where
+    // the trapezoid did not converge (a section changing solution branch, deep stall).
     void refine(double allowance, double tolerance, double scale, IntegrationReport& report) {
         const int n = static_cast<int>(values_.size()) - 1;
         std::vector<Vec> finer;
@@ -305,7 +361,7 @@ class RingTrapezoid {
         if (4 * n < max_azimuth_points) return;
         final_ = true;
         if (estimate_ <= allowance) return;
-        integral_ = simpson_from_nodes(pair_, 0.0, pi, values_, tolerance, true, report);
+        integral_ = simpson_from_nested_nodes(pair_, 0.0, pi, values_, tolerance, report);
         coarser_ = integral_;
     }
 

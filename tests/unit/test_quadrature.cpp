@@ -4,12 +4,16 @@
 // converged reference), each component's error measured against the largest component
 // (disk_integration.hpp).
 #include "model/clenshaw_curtis.hpp"
+#include "model/disk_integration.hpp"
 #include "test_support.hpp"
 
 #include <boost/test/unit_test.hpp>
 
+#include <array>
 #include <cmath>
+#include <numbers>
 #include <random>
+#include <vector>
 
 using namespace propload;
 
@@ -74,6 +78,47 @@ BOOST_AUTO_TEST_CASE(tolerance_bounds_the_error_against_the_converged_reference)
                     BOOST_TEST(worst <= tol);
                 }
             }
+        }
+    }
+}
+
+// Adaptive Simpson from 129 equally spaced nodes (simpson_from_nested_nodes): against the
+// analytic integral of a smooth part plus a jump, within the tolerance; where f is smooth, no new
+// evaluation; with the jump, far fewer than Algorithm 2 started from the nodes' 64 panels
+// (simpson_from_nodes), to the same accuracy.
+BOOST_AUTO_TEST_CASE(simpson_from_the_trapezoid_nodes_reuses_them) {
+    constexpr double pi = std::numbers::pi;
+    for (const double jump : {0.0, 0.5}) {
+        int evaluations = 0;
+        auto f = [&](double x) {
+            ++evaluations;
+            return std::array<double, 2>{2.0 + std::cos(3.0 * x) + (x > 1.234 ? jump : 0.0),
+                                         std::sin(x)};
+        };
+        const std::array<double, 2> exact{2.0 * pi + jump * (pi - 1.234), 2.0};
+        std::vector<std::array<double, 2>> nodes;
+        for (int k = 0; k <= 128; ++k)
+            nodes.push_back(f(pi * k / 128));
+        const double tolerance = 1e-5;
+        IntegrationReport report;
+        evaluations = 0;
+        const auto nested = detail::simpson_from_nested_nodes(f, 0.0, pi, nodes, tolerance, report);
+        const int nested_evaluations = evaluations;
+        evaluations = 0;
+        const auto from_panels =
+            detail::simpson_from_nodes(f, 0.0, pi, nodes, tolerance, true, report);
+        BOOST_TEST_CONTEXT("jump " << jump) {
+            BOOST_TEST(report.converged);
+            for (std::size_t j = 0; j < 2; ++j) {
+                BOOST_TEST(std::abs(nested[j] - exact[j]) <= tolerance * std::abs(exact[j]));
+                BOOST_TEST(std::abs(from_panels[j] - exact[j]) <= tolerance * std::abs(exact[j]));
+            }
+            if (jump == 0.0)
+                BOOST_TEST(nested_evaluations == 0);
+            else
+                BOOST_TEST(nested_evaluations < evaluations / 2);
+            BOOST_TEST_MESSAGE("jump " << jump << ": " << nested_evaluations << " evaluations, "
+                                       << evaluations << " from 64 panels");
         }
     }
 }
