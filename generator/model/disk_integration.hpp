@@ -62,6 +62,9 @@ inline constexpr int max_depth = 20;
 // Simpson, which isolates a jump.
 inline constexpr int max_azimuth_points = 128;
 inline constexpr int first_folded_intervals = 4; // 8 azimuths on the whole ring, 5 solves
+// The reserve of a ring handed to adaptive Simpson, for its jumps (SimpsonControl::reserve), as
+// a fraction of its tolerance: without it, each jump was refined to the depth limit.
+inline constexpr double jump_reserve = 0.25;
 
 // The error of the finer of two successive levels of a doubled rule, estimated from the changes
 // d_L (between this level and the one before) and d_{L-1}: d_L r / (1 - r) with r = d_L / d_{L-1}
@@ -142,42 +145,66 @@ bool accepted(const Vec& coarse, const Vec& left, const Vec& right, double budge
     return true;
 }
 
+// What adaptive Simpson (Algorithm 2) keeps over one interval.
+template <class Magnitudes>
+struct SimpsonControl {
+    double length;         // of the interval
+    Magnitudes l1;         // the integral of each |f_j|, which errors are measured against
+    double tolerance;      // eq. 3.9: a panel of width h may err by tolerance * h / length * l1_j
+    Magnitudes unresolved; // error estimates of the panels left at the depth limit
+    // What is left of a reserve for the panels that no depth resolves at their share of the
+    // tolerance (a jump: its panel's error halves with its width, and so does its share): a
+    // panel whose halves change it by no more than half the reserve left, in every component, is
+    // accepted and spends that change. Zero: no reserve (the thesis's Algorithm 2).
+    Magnitudes reserve;
+};
+
 template <class Vec, class Magnitudes, class F>
 Vec simpson_refine(F& f, double a, double b, const Vec& fa, const Vec& fm, const Vec& fb,
-                   const Vec& whole, double length, const Magnitudes& l1, double tolerance,
-                   int depth, Magnitudes& unresolved);
+                   const Vec& whole, int depth, SimpsonControl<Magnitudes>& control);
+
+// Whether the panel's halves change it by at most half the reserve left; if so, spends it.
+template <class Vec, class Magnitudes>
+bool spent_from_reserve(const Vec& whole, const Vec& halves, Magnitudes& reserve) {
+    for (std::size_t j = 0; j < whole.size(); ++j) {
+        if (!(magnitude_of(halves[j] - whole[j]) <= 0.5 * reserve[j])) return false;
+    }
+    for (std::size_t j = 0; j < whole.size(); ++j)
+        reserve[j] -= magnitude_of(halves[j] - whole[j]);
+    return true;
+}
 
 // One panel [a, b] of Algorithm 2 whose value `whole` (eq. 3.5) and f at its quarter points, fl
 // and fr, are known: accepted as the sum of its halves (eq. 3.9), else each half refined.
 template <class Vec, class Magnitudes, class F>
 Vec simpson_halves(F& f, double a, double b, const Vec& fa, const Vec& fl, const Vec& fm,
-                   const Vec& fr, const Vec& fb, const Vec& whole, double length,
-                   const Magnitudes& l1, double tolerance, int depth, Magnitudes& unresolved) {
+                   const Vec& fr, const Vec& fb, const Vec& whole, int depth,
+                   SimpsonControl<Magnitudes>& control) {
     const double m = 0.5 * (a + b), h = b - a;
     const auto left = simpson_panel(h / 12.0, fa, fl, fm); // eq. 3.5 on each half
     const auto right = simpson_panel(h / 12.0, fm, fr, fb);
-    if (accepted(whole, left, right, h / length, l1, tolerance, 15.0)) // eq. 3.9
+    if (accepted(whole, left, right, h / control.length, control.l1, control.tolerance,
+                 15.0)) // eq. 3.9
         return left + right;
     if (depth >= max_depth) {
         const auto sum = left + right;
         for (std::size_t j = 0; j < sum.size(); ++j)
-            unresolved[j] += magnitude_of(sum[j] - whole[j]) / 15.0;
+            control.unresolved[j] += magnitude_of(sum[j] - whole[j]) / 15.0;
         return sum;
     }
-    return simpson_refine(f, a, m, fa, fl, fm, left, length, l1, tolerance, depth + 1, unresolved) +
-           simpson_refine(f, m, b, fm, fr, fb, right, length, l1, tolerance, depth + 1, unresolved);
+    if (const auto sum = left + right; spent_from_reserve(whole, sum, control.reserve)) return sum;
+    return simpson_refine(f, a, m, fa, fl, fm, left, depth + 1, control) +
+           simpson_refine(f, m, b, fm, fr, fb, right, depth + 1, control);
 }
 
 // The same panel with f at its quarter points still to evaluate.
 template <class Vec, class Magnitudes, class F>
 Vec simpson_refine(F& f, double a, double b, const Vec& fa, const Vec& fm, const Vec& fb,
-                   const Vec& whole, double length, const Magnitudes& l1, double tolerance,
-                   int depth, Magnitudes& unresolved) {
+                   const Vec& whole, int depth, SimpsonControl<Magnitudes>& control) {
     const double m = 0.5 * (a + b);
     const auto fl = f(0.5 * (a + m));
     const auto fr = f(0.5 * (m + b));
-    return simpson_halves(f, a, b, fa, fl, fm, fr, fb, whole, length, l1, tolerance, depth,
-                          unresolved);
+    return simpson_halves(f, a, b, fa, fl, fm, fr, fb, whole, depth, control);
 }
 
 // Composite Simpson's integral of each |f_j| from 2 P + 1 equally spaced nodes (P panels of
@@ -193,12 +220,25 @@ auto simpson_magnitudes(const std::vector<Vec>& nodes, double h) {
     return l1;
 }
 
+// The control of an interval of this length, nodes 2 P + 1 equally spaced ones (P panels of
+// width h), and a reserve of this fraction of the tolerance (SimpsonControl::reserve).
+template <class Vec>
+auto simpson_control(const std::vector<Vec>& nodes, double h, double length, double tolerance,
+                     double reserve_fraction) {
+    const auto l1 = with_floor(simpson_magnitudes(nodes, h));
+    auto unresolved = l1, reserve = l1;
+    for (std::size_t j = 0; j < l1.size(); ++j) {
+        unresolved[j] = 0.0;
+        reserve[j] = reserve_fraction * tolerance * l1[j];
+    }
+    return SimpsonControl<std::decay_t<decltype(l1)>>{length, l1, tolerance, unresolved, reserve};
+}
+
 // A component whose error left unresolved at the depth limit exceeds its tolerance.
 template <class Magnitudes>
-void report_unresolved(const Magnitudes& unresolved, const Magnitudes& l1, double tolerance,
-                       IntegrationReport& report) {
-    for (std::size_t j = 0; j < unresolved.size(); ++j) {
-        if (unresolved[j] > tolerance * l1[j]) report.converged = false;
+void report_unresolved(const SimpsonControl<Magnitudes>& control, IntegrationReport& report) {
+    for (std::size_t j = 0; j < control.unresolved.size(); ++j) {
+        if (control.unresolved[j] > control.tolerance * control.l1[j]) report.converged = false;
     }
 }
 
@@ -216,15 +256,13 @@ Vec simpson_from_nodes(F& f, double a, double b, const std::vector<Vec>& nodes, 
         total += panel_sums[p];
     }
     if (!adapt) return total;
-    const auto l1 = with_floor(simpson_magnitudes(nodes, h));
+    auto control = simpson_control(nodes, h, b - a, tolerance, 0.0);
     total = zero_like(total);
-    auto unresolved = magnitude(total);
     for (int p = 0; p < panels; ++p) {
-        total +=
-            simpson_refine(f, a + p * h, a + (p + 1) * h, nodes[2 * p], nodes[2 * p + 1],
-                           nodes[2 * p + 2], panel_sums[p], b - a, l1, tolerance, 1, unresolved);
+        total += simpson_refine(f, a + p * h, a + (p + 1) * h, nodes[2 * p], nodes[2 * p + 1],
+                                nodes[2 * p + 2], panel_sums[p], 1, control);
     }
-    report_unresolved(unresolved, l1, tolerance, report);
+    report_unresolved(control, report);
     return total;
 }
 
@@ -237,16 +275,15 @@ Vec simpson_from_nested_nodes(F& f, double a, double b, const std::vector<Vec>& 
                               double tolerance, IntegrationReport& report) {
     const int panels = static_cast<int>(nodes.size() / 4);
     const double width = (b - a) / panels;
-    const auto l1 = with_floor(simpson_magnitudes(nodes, 0.5 * width));
+    auto control = simpson_control(nodes, 0.5 * width, b - a, tolerance, jump_reserve);
     Vec total = zero_like(nodes[0]);
-    auto unresolved = magnitude(total);
     for (int q = 0; q < panels; ++q) {
         const Vec* v = &nodes[4 * q];
         const auto whole = simpson_panel(width / 6.0, v[0], v[2], v[4]);
         total += simpson_halves(f, a + q * width, a + (q + 1) * width, v[0], v[1], v[2], v[3], v[4],
-                                whole, b - a, l1, tolerance, 0, unresolved);
+                                whole, 0, control);
     }
-    report_unresolved(unresolved, l1, tolerance, report);
+    report_unresolved(control, report);
     return total;
 }
 
@@ -339,7 +376,8 @@ class RingTrapezoid {
     // exceeds `allowance` it is handed to adaptive Simpson at `tolerance`, which starts from the
     // trapezoid's nodes (its first three levels: n / 4 panels and their halves, no new solve
     // where a panel is accepted at its halves, simpson_from_nested_nodes) and refines only where
-    // the trapezoid did not converge (a section changing solution branch, deep stall).
+    // the trapezoid did not converge (a section changing solution branch, deep stall), with a
+    // reserve of a quarter of the tolerance for the jumps (jump_reserve).
     void refine(double allowance, double tolerance, double scale, IntegrationReport& report) {
         const int n = static_cast<int>(values_.size()) - 1;
         std::vector<Vec> finer;

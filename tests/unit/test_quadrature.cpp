@@ -83,42 +83,53 @@ BOOST_AUTO_TEST_CASE(tolerance_bounds_the_error_against_the_converged_reference)
 }
 
 // Adaptive Simpson from 129 equally spaced nodes (simpson_from_nested_nodes): against the
-// analytic integral of a smooth part plus a jump, within the tolerance; where f is smooth, no new
-// evaluation; with the jump, far fewer than Algorithm 2 started from the nodes' 64 panels
-// (simpson_from_nodes), to the same accuracy.
+// analytic integral of a smooth part plus none, one or seven jumps, within the tolerance; where f
+// is smooth, no new evaluation; with jumps, far fewer than Algorithm 2 started from the nodes' 64
+// panels without a reserve for the jumps (simpson_from_nodes), which refines each to the depth
+// limit.
 BOOST_AUTO_TEST_CASE(simpson_from_the_trapezoid_nodes_reuses_them) {
     constexpr double pi = std::numbers::pi;
-    for (const double jump : {0.0, 0.5}) {
+    const std::vector<std::vector<double>> jump_sets = {
+        {}, {1.234}, {0.3, 0.71, 1.234, 1.5, 2.2, 2.9, 3.0}};
+    for (const auto& jumps : jump_sets) {
         int evaluations = 0;
         auto f = [&](double x) {
             ++evaluations;
-            return std::array<double, 2>{2.0 + std::cos(3.0 * x) + (x > 1.234 ? jump : 0.0),
-                                         std::sin(x)};
+            double step = 0.0;
+            for (const double at : jumps)
+                step += x > at ? 0.5 : 0.0;
+            return std::array<double, 2>{2.0 + std::cos(3.0 * x) + step, std::sin(x)};
         };
-        const std::array<double, 2> exact{2.0 * pi + jump * (pi - 1.234), 2.0};
+        std::array<double, 2> exact{2.0 * pi, 2.0};
+        for (const double at : jumps)
+            exact[0] += 0.5 * (pi - at);
         std::vector<std::array<double, 2>> nodes;
         for (int k = 0; k <= 128; ++k)
             nodes.push_back(f(pi * k / 128));
-        const double tolerance = 1e-5;
-        IntegrationReport report;
-        evaluations = 0;
-        const auto nested = detail::simpson_from_nested_nodes(f, 0.0, pi, nodes, tolerance, report);
-        const int nested_evaluations = evaluations;
-        evaluations = 0;
-        const auto from_panels =
-            detail::simpson_from_nodes(f, 0.0, pi, nodes, tolerance, true, report);
-        BOOST_TEST_CONTEXT("jump " << jump) {
-            BOOST_TEST(report.converged);
-            for (std::size_t j = 0; j < 2; ++j) {
-                BOOST_TEST(std::abs(nested[j] - exact[j]) <= tolerance * std::abs(exact[j]));
-                BOOST_TEST(std::abs(from_panels[j] - exact[j]) <= tolerance * std::abs(exact[j]));
+        for (const double tolerance : {1e-4, 1e-5}) {
+            IntegrationReport report;
+            evaluations = 0;
+            const auto nested =
+                detail::simpson_from_nested_nodes(f, 0.0, pi, nodes, tolerance, report);
+            const int nested_evaluations = evaluations;
+            evaluations = 0;
+            const auto from_panels =
+                detail::simpson_from_nodes(f, 0.0, pi, nodes, tolerance, true, report);
+            BOOST_TEST_CONTEXT(jumps.size() << " jumps, tol " << tolerance) {
+                BOOST_TEST(report.converged);
+                for (std::size_t j = 0; j < 2; ++j) {
+                    BOOST_TEST(std::abs(nested[j] - exact[j]) <= tolerance * std::abs(exact[j]));
+                    BOOST_TEST(std::abs(from_panels[j] - exact[j]) <=
+                               tolerance * std::abs(exact[j]));
+                }
+                if (jumps.empty())
+                    BOOST_TEST(nested_evaluations == 0);
+                else
+                    BOOST_TEST(nested_evaluations < evaluations / 2);
+                BOOST_TEST_MESSAGE(jumps.size()
+                                   << " jumps, tol " << tolerance << ": " << nested_evaluations
+                                   << " evaluations, " << evaluations << " from 64 panels");
             }
-            if (jump == 0.0)
-                BOOST_TEST(nested_evaluations == 0);
-            else
-                BOOST_TEST(nested_evaluations < evaluations / 2);
-            BOOST_TEST_MESSAGE("jump " << jump << ": " << nested_evaluations << " evaluations, "
-                                       << evaluations << " from 64 panels");
         }
     }
 }
