@@ -81,7 +81,8 @@ bool CubicSpline::build_index_map(std::size_t count) {
 }
 
 CubicSpline::Bounds CubicSpline::bounds_in_cell(std::size_t i) const {
-    const auto& [c0, c1, c2, c3] = cell_polynomials_[i];
+    const auto& polynomial = cell_polynomials_[i];
+    const double c0 = polynomial[0], c1 = polynomial[1], c2 = polynomial[2], c3 = polynomial[3];
     const double h = x_[i + 1] - x_[i];
     const auto value = [&](double d) { return c0 + d * (c1 + d * (c2 + d * c3)); };
     Bounds bounds{std::min(c0, value(h)), std::max(c0, value(h))};

@@ -23,6 +23,7 @@
 #include "load_vector.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -154,8 +155,9 @@ struct SimpsonControl {
     Magnitudes unresolved; // error estimates of the panels left at the depth limit
     // What is left of a reserve for the panels that no depth resolves at their share of the
     // tolerance (a jump: its panel's error halves with its width, and so does its share): a
-    // panel whose halves change it by no more than half the reserve left, in every component, is
-    // accepted and spends that change. Zero: no reserve (the thesis's Algorithm 2).
+    // panel whose halves' error bound (spent_from_reserve) is no more than half the reserve left,
+    // in every component, is accepted and spends it. The reserve is carved out of the
+    // tolerance: the panels' shares are of the rest. Zero: no reserve (the thesis's Algorithm 2).
     Magnitudes reserve;
 };
 
@@ -164,13 +166,15 @@ Vec simpson_refine(F& f, double a, double b, const Vec& fa, const Vec& fm, const
                    const Vec& whole, int depth, SimpsonControl<Magnitudes>& control);
 
 // Whether the panel's halves change it by at most half the reserve left; if so, spends it.
+// A jump inside the panel leaves the halves in error by up to twice their change: that much is
+// spent.
 template <class Vec, class Magnitudes>
 bool spent_from_reserve(const Vec& whole, const Vec& halves, Magnitudes& reserve) {
     for (std::size_t j = 0; j < whole.size(); ++j) {
-        if (!(magnitude_of(halves[j] - whole[j]) <= 0.5 * reserve[j])) return false;
+        if (!(2.0 * magnitude_of(halves[j] - whole[j]) <= 0.5 * reserve[j])) return false;
     }
     for (std::size_t j = 0; j < whole.size(); ++j)
-        reserve[j] -= magnitude_of(halves[j] - whole[j]);
+        reserve[j] -= 2.0 * magnitude_of(halves[j] - whole[j]);
     return true;
 }
 
@@ -231,7 +235,8 @@ auto simpson_control(const std::vector<Vec>& nodes, double h, double length, dou
         unresolved[j] = 0.0;
         reserve[j] = reserve_fraction * tolerance * l1[j];
     }
-    return SimpsonControl<std::decay_t<decltype(l1)>>{length, l1, tolerance, unresolved, reserve};
+    return SimpsonControl<std::decay_t<decltype(l1)>>{
+        length, l1, (1.0 - reserve_fraction) * tolerance, unresolved, reserve};
 }
 
 // A component whose error left unresolved at the depth limit exceeds its tolerance.
@@ -273,6 +278,7 @@ Vec simpson_from_nodes(F& f, double a, double b, const std::vector<Vec>& nodes, 
 template <class F, class Vec>
 Vec simpson_from_nested_nodes(F& f, double a, double b, const std::vector<Vec>& nodes,
                               double tolerance, IntegrationReport& report) {
+    assert(nodes.size() % 4 == 1);
     const int panels = static_cast<int>(nodes.size() / 4);
     const double width = (b - a) / panels;
     auto control = simpson_control(nodes, 0.5 * width, b - a, tolerance, jump_reserve);

@@ -1,5 +1,6 @@
 #include "polar.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -43,7 +44,10 @@ Polar::Polar(PolarTable table)
 
 LiftSignRun Polar::lift_sign_run(double alpha_b_rad) const {
     if (!inside_unwrapped(alpha_b_rad)) return {};
-    return lift_sign_runs_[lift_.cell(alpha_b_rad)];
+    // Clipped to the circle: at() wraps angles beyond it, so a table's rows past +-180 deg are
+    // never the values there.
+    const auto run = lift_sign_runs_[lift_.cell(alpha_b_rad)];
+    return {run.sign, std::max(run.low_rad, -pi), std::min(run.high_rad, unwrapped_high)};
 }
 
 SectionCoefficients Polar::at(double alpha_b_rad) const {

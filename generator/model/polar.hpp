@@ -3,6 +3,7 @@
 // interpolated by natural cubic splines (thesis sec. 3.3). Angles in radians.
 #include "cubic_spline.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <numbers>
 #include <string>
@@ -106,7 +107,13 @@ void Polar::visit_cells_from(double alpha_b_rad, double direction, Visit&& visit
     const auto cells = static_cast<std::ptrdiff_t>(cell_bounds_.size());
     for (auto i = static_cast<std::ptrdiff_t>(lift_.cell(alpha_b_rad)); i >= 0 && i < cells;
          i += step) {
-        if (!visit(cell_bounds_[i])) return;
+        // A cell reaching past the circle is visited clipped to it, and is the last: at() wraps
+        // angles beyond the circle, so a table's rows past +-180 deg are never the values there.
+        auto cell = cell_bounds_[i];
+        const bool last = cell.low_rad < -std::numbers::pi || cell.high_rad > unwrapped_high;
+        cell.low_rad = std::max(cell.low_rad, -std::numbers::pi);
+        cell.high_rad = std::min(cell.high_rad, unwrapped_high);
+        if (!visit(cell) || last) return;
     }
 }
 

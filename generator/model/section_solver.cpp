@@ -194,6 +194,8 @@ bool sign_change(double a, double b) {
 constexpr int scan_steps = 181;
 // Steps certified on either side of phi0: cos d >= 1/2.
 constexpr double max_certified = pi / 3.0;
+// Kept from a run's or a cell's ends, so that a scan angle rounded past a knot is still inside.
+constexpr double knot_margin = 1e-12;
 
 // sin and cos of k scan steps, k < scan_steps.
 const std::array<SinCos, scan_steps>& scan_offsets() {
@@ -225,8 +227,10 @@ int loaded_side_steps(const PhiResidual& residual, const AirfoilSet::AtRadius& a
         lift_low = std::min(lift_low, sign > 0.0 ? cell.lift_low : -cell.lift_high);
         drag_high = std::max(drag_high, cell.drag_high);
         if (!(lift_low > lift_sign_margin) || cell.drag_low < 0.0) return false;
-        const double reach = std::min(
-            direction > 0.0 ? cell.high_rad - alpha0 : alpha0 - cell.low_rad, max_certified);
+        const double reach =
+            std::min(direction > 0.0 ? cell.high_rad - alpha0 : alpha0 - cell.low_rad,
+                     max_certified) -
+            knot_margin;
         for (int k = steps + 1; k * scan_step <= reach; ++k) {
             const auto [sin_d, cos_d] = offsets[k];
             const double slack = quarter_sigma * (lift_low * cos_d - drag_high * sin_d) -
@@ -290,8 +294,15 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     const double quiet_extent = run.sign > 0.0 ? run.high_rad - alpha0 : alpha0 - run.low_rad;
     int certified[2] = {0, 0};
     if (run.sign != 0.0) {
-        certified[quiet_side] = static_cast<int>(std::min(quiet_extent, max_certified) / scan_step);
+        certified[quiet_side] = static_cast<int>(
+            std::max(0.0, std::min(quiet_extent, max_certified) - knot_margin) / scan_step);
         certified[1 - quiet_side] = loaded_side_steps(residual, airfoil, alpha0, run.sign);
+    }
+    // A side's last certified point has R of cL's sign: only that sign is known there.
+    for (int side = 0; side < 2; ++side) {
+        if (certified[side] == 0) continue;
+        previous[side] = run.sign;
+        previous_is_sign[side] = true;
     }
     // Empty at the start of every step (a step that finds a root returns). Declared out of the
     // loop: constructed in it, the empty optional's storage was cleared at every step (GCC: a

@@ -73,7 +73,16 @@ BOOST_AUTO_TEST_CASE(wraps_and_continues_with_period_pi) {
 BOOST_AUTO_TEST_CASE(runs_of_lift_sign_hold_their_sign_and_are_maximal) {
     std::mt19937 random(13);
     int signed_runs[2] = {0, 0};
-    std::vector<Polar> polars{flat_plate(-180.0, 180.0), flat_plate(-20.0, 30.0)};
+    // and a table reaching past +-180 deg whose cL keeps its sign across them
+    PolarTable past_the_circle;
+    for (double a = -200.0; a <= 200.0 + 1e-9; a += 5.0) {
+        past_the_circle.alpha_rad.push_back(a * pi / 180.0);
+        past_the_circle.lift.push_back(0.5 + 0.2 * std::cos(a * pi / 180.0));
+        past_the_circle.drag.push_back(0.05);
+    }
+    past_the_circle.source = "past the circle";
+    std::vector<Polar> polars{flat_plate(-180.0, 180.0), flat_plate(-20.0, 30.0),
+                              Polar(past_the_circle)};
     for (const char* name : {"thesis_listing31", "navy5868-9", "beaver", "apc10x7sf", "apce10x5",
                              "nr640_3blade", "nr640_2blade"}) {
         for (const auto& section : test::bundled_case(name).airfoils().sections())
@@ -97,6 +106,8 @@ BOOST_AUTO_TEST_CASE(runs_of_lift_sign_hold_their_sign_and_are_maximal) {
             ++signed_runs[run.sign > 0.0];
             BOOST_TEST_CONTEXT(polar.table().source << " alpha " << a) {
                 BOOST_TEST(std::abs(run.sign) == 1.0);
+                // within the circle: at() wraps angles beyond it, whatever rows the table has
+                BOOST_TEST((run.low_rad >= -pi && run.high_rad < pi));
                 BOOST_TEST((run.low_rad <= a && a <= run.high_rad));
                 bool holds = true;
                 for (int j = 0; j <= 2000; ++j) {
@@ -133,8 +144,11 @@ BOOST_AUTO_TEST_CASE(cells_are_visited_in_order_with_their_bounds) {
             BOOST_TEST_CONTEXT("alpha " << a << " direction " << direction) {
                 BOOST_TEST_REQUIRE(!visited.empty());
                 BOOST_TEST((visited.front().low_rad <= a && a < visited.front().high_rad));
-                BOOST_TEST((direction > 0.0 ? visited.back().high_rad == alpha.back()
-                                            : visited.back().low_rad == alpha.front()));
+                // to the table's end, or the circle's where the table reaches past it
+                BOOST_TEST((direction > 0.0
+                                ? visited.back().high_rad >= std::min(alpha.back(), pi) - 1e-8
+                                : visited.back().low_rad == std::max(alpha.front(), -pi)));
+                BOOST_TEST((visited.back().high_rad < pi && visited.back().low_rad >= -pi));
                 for (std::size_t i = 0; i < visited.size(); ++i) {
                     const auto& cell = visited[i];
                     if (i > 0) {
