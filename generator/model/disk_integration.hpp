@@ -165,9 +165,8 @@ template <class Vec, class Magnitudes, class F>
 Vec simpson_refine(F& f, double a, double b, const Vec& fa, const Vec& fm, const Vec& fb,
                    const Vec& whole, int depth, SimpsonControl<Magnitudes>& control);
 
-// Whether the panel's halves change it by at most half the reserve left; if so, spends it.
-// A jump inside the panel leaves the halves in error by up to twice their change: that much is
-// spent.
+// Whether the halves' error bound, twice their change from the panel (a jump inside the panel
+// leaves up to that), is at most half the reserve left in every component; if so, spends it.
 template <class Vec, class Magnitudes>
 bool spent_from_reserve(const Vec& whole, const Vec& halves, Magnitudes& reserve) {
     for (std::size_t j = 0; j < whole.size(); ++j) {

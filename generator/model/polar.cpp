@@ -22,23 +22,22 @@ Polar::Polar(PolarTable table)
       covers_full_circle_(table_.alpha_rad.back() - table_.alpha_rad.front() >= 2.0 * pi - 1e-9) {
     // Each cell's bounds and sign, then runs of cells of one sign.
     const std::size_t cells = lift_.cell_count();
+    std::vector<double> sign(cells);
     for (std::size_t i = 0; i < cells; ++i) {
         const auto lift = lift_.bounds_in_cell(i);
         const auto drag = drag_.bounds_in_cell(i);
         cell_bounds_.push_back(
             {lift_.knot(i), lift_.knot(i + 1), lift.low, lift.high, drag.low, drag.high});
-        const double sign = drag.low < 0.0                  ? 0.0
-                            : lift.low > lift_sign_margin   ? 1.0
-                            : lift.high < -lift_sign_margin ? -1.0
-                                                            : 0.0;
-        lift_sign_runs_.push_back({sign, lift_.knot(i), lift_.knot(i + 1)});
+        sign[i] = drag.low < 0.0                  ? 0.0
+                  : lift.low > lift_sign_margin   ? 1.0
+                  : lift.high < -lift_sign_margin ? -1.0
+                                                  : 0.0;
     }
     for (std::size_t first = 0, last; first < cells; first = last) {
-        for (last = first + 1;
-             last < cells && lift_sign_runs_[last].sign == lift_sign_runs_[first].sign;)
+        for (last = first + 1; last < cells && sign[last] == sign[first];)
             ++last;
-        for (std::size_t i = first; i < last; ++i)
-            lift_sign_runs_[i] = {lift_sign_runs_[first].sign, lift_.knot(first), lift_.knot(last)};
+        lift_sign_runs_.insert(lift_sign_runs_.end(), last - first,
+                               {sign[first], lift_.knot(first), lift_.knot(last)});
     }
 }
 

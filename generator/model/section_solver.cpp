@@ -46,7 +46,7 @@ class PhiResidual {
         const double abs_s = std::abs(s), sign_s = s < 0.0 ? -1.0 : 1.0;
         const auto tip = prandtl_tip_loss(geometry_.tip_loss_exponent_scale, s, c);
         const double F = tip.factor;
-        const double quarter_sigma = 0.25 * geometry_.solidity;
+        const double quarter_sigma = this->quarter_sigma();
         const auto [A, B] = force_terms(s, c, F, {coeff.lift, coeff.drag});
         // d/dphi, with d alpha_b = -d phi: d cL = -cL' d phi, d cD = -cD' d phi
         const double dct =
@@ -87,7 +87,7 @@ class PhiResidual {
     // away from signs that round-off in R could turn. Returns +1 or -1, or 0 where F decides.
     // At phi = phi0 + d, given sin phi, sin d and cos d.
     double sign_without_tip_loss(double s, double sin_d, double cos_d, LiftDrag coeff) const {
-        const double quarter_sigma = 0.25 * geometry_.solidity;
+        const double quarter_sigma = this->quarter_sigma();
         const double t1 = quarter_sigma * (coeff.lift * cos_d - coeff.drag * sin_d);
         const double t2 = std::abs(s) * sin_d;
         const double margin =
@@ -99,8 +99,8 @@ class PhiResidual {
 
     // sin and cos of phi0 = atan2(lambda_x, lambda_t)
     double sin_phi0() const { return sin_phi0_; }
-    double quarter_sigma() const { return 0.25 * geometry_.solidity; }
     double cos_phi0() const { return cos_phi0_; }
+    double quarter_sigma() const { return 0.25 * geometry_.solidity; }
 
     bool valid(const Value& v) const {
         return v.alignment > 0.0 && v.state.lambda_p * v.state.lambda_p > trivial_tolerance;
@@ -114,7 +114,7 @@ class PhiResidual {
   private:
     // A = |sin phi| sin phi F - sigma ct / 4, B = |sin phi| cos phi F + sigma cq / 4
     std::pair<double, double> force_terms(double s, double c, double F, LiftDrag coeff) const {
-        const double abs_s = std::abs(s), quarter_sigma = 0.25 * geometry_.solidity;
+        const double abs_s = std::abs(s), quarter_sigma = this->quarter_sigma();
         const double ct = coeff.lift * c - coeff.drag * s;
         const double cq = coeff.lift * s + coeff.drag * c;
         return {abs_s * s * F - quarter_sigma * ct, abs_s * c * F + quarter_sigma * cq};
