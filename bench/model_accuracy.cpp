@@ -4,7 +4,8 @@
 // the largest component, the mean section solves and the mean CPU time per evaluation, for
 // axial and inclined points (attached and stalled alike).
 // usage: propload_model_accuracy SOURCE_DIR [--points N] [--case NAME] [--case-file CASE.xml]
-//        [--json] [--verbose]
+//        [--resolve-root-pairs] [--json] [--verbose]
+// --resolve-root-pairs solves every section, the reference's too, with RootSearch::resolve_pairs.
 // --case-file measures that case alone (e.g. bench/smooth_polar/case.xml); --verbose lists the
 // points where the error exceeds the tolerance.
 #include "io/case_file.hpp"
@@ -45,8 +46,9 @@ double worst_error(const LoadVector<double>& value, const LoadVector<double>& ex
     return worst;
 }
 
-PointResult measure(const Propeller& p, const OperatingPoint& op) {
+PointResult measure(const Propeller& p, const OperatingPoint& op, RootSearch root_search) {
     SteadyOptions reference;
+    reference.root_search = root_search;
     reference.integration.tolerance = 1e-9;
     reference.integration.radial_rule = RadialRule::adaptive_simpson;
     reference.integration.azimuth_rule = AzimuthRule::adaptive_simpson;
@@ -56,6 +58,7 @@ PointResult measure(const Propeller& p, const OperatingPoint& op) {
     for (int t = 0; t < 3; ++t) {
         SteadyOptions o;
         o.integration.tolerance = tolerances[t];
+        o.root_search = root_search;
         SteadyResult result;
         int repetitions = 0;
         const double start = thread_cpu_seconds();
@@ -74,17 +77,20 @@ PointResult measure(const Propeller& p, const OperatingPoint& op) {
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: propload_model_accuracy SOURCE_DIR [--points N] [--case NAME] "
-                             "[--case-file CASE.xml] [--json] [--verbose]\n");
+        std::fprintf(stderr,
+                     "usage: propload_model_accuracy SOURCE_DIR [--points N] [--case NAME] "
+                     "[--case-file CASE.xml] [--resolve-root-pairs] [--json] [--verbose]\n");
         return 2;
     }
     const std::string source = argv[1];
     int points = 100;
+    RootSearch root_search = RootSearch::scan;
     bool json = false, verbose = false;
     std::string only, case_file_path;
     for (int i = 2; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--verbose") verbose = true;
+        if (a == "--resolve-root-pairs") root_search = RootSearch::resolve_pairs;
         if (a == "--case" && i + 1 < argc) only = argv[++i];
         if (a == "--case-file" && i + 1 < argc) case_file_path = argv[++i];
         if (a == "--points" && i + 1 < argc)
@@ -123,7 +129,7 @@ int main(int argc, char** argv) {
         for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t) {
             pool.emplace_back([&] {
                 for (std::size_t i; (i = next++) < ops.size();)
-                    results[i] = measure(p, ops[i]);
+                    results[i] = measure(p, ops[i], root_search);
             });
         }
         for (auto& t : pool)

@@ -42,6 +42,8 @@ void add_point_options(po::options_description& options, PointArguments& args) {
         "override the rule in gamma: periodic (trapezoid) or simpson (adaptive)")(
         "phase-lag", po::bool_switch(&args.phase_lag),
         "apply the steady phase lag of the in-plane loads (sec. 2.6)")(
+        "resolve-root-pairs", po::bool_switch(&args.resolve_root_pairs),
+        "find two solutions of a section within one 1 deg scan step (README, \"Section solver\")")(
         "json", po::bool_switch(&args.json), "print one JSON object");
     add_strict_geometry_option(options, args.strict_geometry);
 }
@@ -97,6 +99,7 @@ SteadyOptions steady_options(const PointArguments& args) {
         throw InputError("--azimuth-rule must be 'periodic' or 'simpson', not '" +
                          args.azimuth_rule + "'");
     options.phase_lag = args.phase_lag;
+    if (args.resolve_root_pairs) options.root_search = RootSearch::resolve_pairs;
     return options;
 }
 

@@ -19,12 +19,13 @@ struct PointArguments {
     std::string quadrature = "clenshaw-curtis";
     std::string azimuth_rule; // empty: the quadrature's own
     bool phase_lag = false;
+    bool resolve_root_pairs = false;
     bool json = false;
     bool strict_geometry = false;
 };
 
 // Adds --case --J --pitch-deg --beta75-deg --alpha-deg --beta-deg --tol --quadrature
-// --azimuth-rule --phase-lag --json --strict-geometry.
+// --azimuth-rule --phase-lag --resolve-root-pairs --json --strict-geometry.
 void add_point_options(boost::program_options::options_description& options, PointArguments& args);
 
 // Parses argv after the command name; prints help and returns false on --help.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <limits>
 
 namespace propload {
@@ -40,6 +41,34 @@ SectionCoefficients AirfoilSet::AtRadius::blended(double alpha_b_rad) const {
         sum.drag += weights_[i] * c.drag;
         sum.lift_slope += weights_[i] * c.lift_slope;
         sum.drag_slope += weights_[i] * c.drag_slope;
+    }
+    return sum;
+}
+
+std::optional<PolarRanges> AirfoilSet::AtRadius::ranges_over(double low_rad,
+                                                             double high_rad) const {
+    if (only_) return only_->ranges_over(low_rad, high_rad);
+    PolarRanges sum{{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
+    for (std::size_t i = 0; i < weights_.size(); ++i) {
+        if (weights_[i] == 0.0) continue;
+        const auto r = set_->sections_[i].polar.ranges_over(low_rad, high_rad);
+        if (!r) return {};
+        const double w = weights_[i];
+        sum = {sum.lift + w * r->lift, sum.drag + w * r->drag, sum.lift_slope + w * r->lift_slope,
+               sum.drag_slope + w * r->drag_slope};
+    }
+    return sum;
+}
+
+std::optional<double> AirfoilSet::AtRadius::curvature_coefficient_over(double low_rad,
+                                                                       double high_rad) const {
+    if (only_) return only_->curvature_coefficient_over(low_rad, high_rad);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < weights_.size(); ++i) {
+        if (weights_[i] == 0.0) continue;
+        const auto c = set_->sections_[i].polar.curvature_coefficient_over(low_rad, high_rad);
+        if (!c) return {};
+        sum += std::abs(weights_[i]) * *c;
     }
     return sum;
 }

@@ -32,6 +32,11 @@ class AirfoilSet {
         // The run of cL's sign holding alpha_b (Polar::lift_sign_run). Of a blend, the overlap of
         // its polars' runs where every weight is >= 0 and all runs have one sign; else no run.
         LiftSignRun lift_sign_run(double alpha_b_rad) const;
+        // Polar::ranges_over; of a blend, the weighted sum of its polars' ranges, where each
+        // of them has them.
+        std::optional<PolarRanges> ranges_over(double low_rad, double high_rad) const;
+        // Polar::curvature_coefficient_over; of a blend, the sum of its polars' by |weight|.
+        std::optional<double> curvature_coefficient_over(double low_rad, double high_rad) const;
         // Polar::visit_cells_from, for a set of one polar; a blend visits no cell.
         template <class Visit>
         void visit_cells_from(double alpha_b_rad, double direction, Visit&& visit) const {

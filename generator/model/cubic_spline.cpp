@@ -101,6 +101,25 @@ CubicSpline::Bounds CubicSpline::bounds_in_cell(std::size_t i) const {
     return bounds;
 }
 
+CubicSpline::Bounds CubicSpline::slope_bounds_in_cell(std::size_t i) const {
+    const auto& polynomial = cell_polynomials_[i];
+    const double c1 = polynomial[1], c2 = polynomial[2], c3 = polynomial[3];
+    const double h = x_[i + 1] - x_[i];
+    // y' = c1 + 2 c2 d + 3 c3 d^2
+    const auto slope = [&](double d) { return c1 + d * (2.0 * c2 + 3.0 * d * c3); };
+    Bounds bounds{std::min(c1, slope(h)), std::max(c1, slope(h))};
+    if (c3 != 0.0) {
+        if (const double vertex = -c2 / (3.0 * c3); vertex > 0.0 && vertex < h)
+            bounds = {std::min(bounds.low, slope(vertex)), std::max(bounds.high, slope(vertex))};
+    }
+    return bounds;
+}
+
+double CubicSpline::largest_curvature_in_cell(std::size_t i) const {
+    const auto& [c0, c1, c2, c3] = cell_polynomials_[i];
+    return std::max(std::abs(2.0 * c2), std::abs(2.0 * c2 + 6.0 * c3 * (x_[i + 1] - x_[i])));
+}
+
 std::size_t CubicSpline::bisect(double x) const {
     const auto above = std::upper_bound(x_.begin() + 1, x_.end() - 1, x);
     return static_cast<std::size_t>(above - x_.begin()) - 1;

@@ -36,6 +36,10 @@ class CubicSpline {
         double low, high;
     };
     Bounds bounds_in_cell(std::size_t i) const;
+    // The least and the greatest dy/dx on cell i: at its ends and at the vertex of the quadratic.
+    Bounds slope_bounds_in_cell(std::size_t i) const;
+    // The greatest |d2y/dx2| on cell i (linear in x there: at one of its ends).
+    double largest_curvature_in_cell(std::size_t i) const;
     std::size_t cell_count() const { return cell_polynomials_.size(); }
     double knot(std::size_t i) const { return x_[i]; }
 

@@ -28,6 +28,14 @@ Polar::Polar(PolarTable table)
         const auto drag = drag_.bounds_in_cell(i);
         cell_bounds_.push_back(
             {lift_.knot(i), lift_.knot(i + 1), lift.low, lift.high, drag.low, drag.high});
+        const auto lift_slope = lift_.slope_bounds_in_cell(i);
+        const auto drag_slope = drag_.slope_bounds_in_cell(i);
+        lift_slope_ranges_.push_back({lift_slope.low, lift_slope.high});
+        drag_slope_ranges_.push_back({drag_slope.low, drag_slope.high});
+        const auto largest = [](CubicSpline::Bounds b) { return std::max(-b.low, b.high); };
+        curvature_coefficients_.push_back(
+            lift_.largest_curvature_in_cell(i) + 2.0 * largest(lift_slope) + largest(lift) +
+            drag_.largest_curvature_in_cell(i) + 2.0 * largest(drag_slope) + largest(drag));
         sign[i] = drag.low < 0.0                  ? 0.0
                   : lift.low > lift_sign_margin   ? 1.0
                   : lift.high < -lift_sign_margin ? -1.0
@@ -47,6 +55,33 @@ LiftSignRun Polar::lift_sign_run(double alpha_b_rad) const {
     // never the values there.
     const auto run = lift_sign_runs_[lift_.cell(alpha_b_rad)];
     return {run.sign, std::max(run.low_rad, -pi), std::min(run.high_rad, unwrapped_high)};
+}
+
+std::optional<PolarRanges> Polar::ranges_over(double low_rad, double high_rad) const {
+    if (!inside_unwrapped(low_rad) || !inside_unwrapped(high_rad)) return {};
+    const std::size_t first = lift_.cell(low_rad), last = lift_.cell(high_rad);
+    const auto ranges_of = [&](std::size_t i) {
+        const auto& c = cell_bounds_[i];
+        return PolarRanges{{c.lift_low, c.lift_high},
+                           {c.drag_low, c.drag_high},
+                           lift_slope_ranges_[i],
+                           drag_slope_ranges_[i]};
+    };
+    auto ranges = ranges_of(first);
+    for (std::size_t i = first + 1; i <= last; ++i) {
+        const auto cell = ranges_of(i);
+        ranges = {hull(ranges.lift, cell.lift), hull(ranges.drag, cell.drag),
+                  hull(ranges.lift_slope, cell.lift_slope),
+                  hull(ranges.drag_slope, cell.drag_slope)};
+    }
+    return ranges;
+}
+
+std::optional<double> Polar::curvature_coefficient_over(double low_rad, double high_rad) const {
+    if (!inside_unwrapped(low_rad) || !inside_unwrapped(high_rad)) return {};
+    const std::size_t first = lift_.cell(low_rad), last = lift_.cell(high_rad);
+    return *std::max_element(curvature_coefficients_.begin() + first,
+                             curvature_coefficients_.begin() + last + 1);
 }
 
 SectionCoefficients Polar::at(double alpha_b_rad) const {

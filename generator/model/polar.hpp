@@ -2,10 +2,12 @@
 // One airfoil section's lift and drag coefficients against the blade angle of attack alpha_b,
 // interpolated by natural cubic splines (thesis sec. 3.3). Angles in radians.
 #include "cubic_spline.hpp"
+#include "interval.hpp"
 
 #include <algorithm>
 #include <cstddef>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,11 @@ struct PolarCellBounds {
     double lift_low, lift_high, drag_low, drag_high;
 };
 
+// The ranges of cL, cD and their slopes in alpha_b over a set of angles of attack.
+struct PolarRanges {
+    Interval lift, drag, lift_slope, drag_slope;
+};
+
 class Polar {
   public:
     explicit Polar(PolarTable table);
@@ -67,6 +74,13 @@ class Polar {
     // returns false or the table ends.
     template <class Visit>
     void visit_cells_from(double alpha_b_rad, double direction, Visit&& visit) const;
+    // Over the cells of the table that [low_rad, high_rad] spans, for angles inside the table
+    // that at() does not wrap (elsewhere none): the ranges of cL, cD and their slopes, and the
+    // greatest of |cL''| + 2 |cL'| + |cL| + |cD''| + 2 |cD'| + |cD| (each term the greatest in a
+    // cell; ' is d/dalpha_b), which bounds |d2/dx2 (cL cos x - cD sin x)| for alpha_b moving
+    // with x (the section solver's curvature bound).
+    std::optional<PolarRanges> ranges_over(double low_rad, double high_rad) const;
+    std::optional<double> curvature_coefficient_over(double low_rad, double high_rad) const;
 
     const PolarTable& table() const { return table_; }
 
@@ -84,8 +98,10 @@ class Polar {
                alpha < lift_.back_x();
     }
 
-    std::vector<PolarCellBounds> cell_bounds_; // per cell of the table
-    std::vector<LiftSignRun> lift_sign_runs_;  // per cell of the table
+    std::vector<PolarCellBounds> cell_bounds_;                    // per cell of the table
+    std::vector<Interval> lift_slope_ranges_, drag_slope_ranges_; // per cell of the table
+    std::vector<LiftSignRun> lift_sign_runs_;                     // per cell of the table
+    std::vector<double> curvature_coefficients_;                  // per cell of the table
 };
 
 LiftDrag Polar::lift_drag_at(double alpha_b_rad) const {

@@ -77,8 +77,8 @@ SteadyResult Propeller::steady(const OperatingPoint& op, const SteadyOptions& op
     const auto loads_at = [&](const SectionGeometry& g, const AirfoilSet::AtRadius& airfoil,
                               std::initializer_list<Azimuth> azimuths) {
         const Azimuth& first = *azimuths.begin();
-        const auto solution =
-            solve_section(g, airfoil, inflow_field.at(g.radius_ratio, first.sin, first.cos));
+        const auto solution = solve_section(
+            g, airfoil, inflow_field.at(g.radius_ratio, first.sin, first.cos), options.root_search);
         result.counts.add(solution.status);
         const double lag = need_lag ? phase_lag_rad(g, solution.equations) : 0.0;
         const Azimuth lag_turn = options.phase_lag ? Azimuth::of(lag) : Azimuth::zero();

@@ -27,8 +27,9 @@ namespace propload {
 
 struct SteadyOptions {
     IntegrationSettings integration;
-    bool phase_lag = false;                // sec. 2.6, eq. 2.83
-    bool count_multiple_solutions = false; // fill SteadyResult::multiple_solutions_fraction
+    bool phase_lag = false;                    // sec. 2.6, eq. 2.83
+    bool count_multiple_solutions = false;     // fill SteadyResult::multiple_solutions_fraction
+    RootSearch root_search = RootSearch::scan; // solve_section's, at every section
 };
 
 // One solved section, as the thesis SectionValues (r, lambda_a, lambda_r, phi, alpha_b, F, ct, cq).

@@ -1,11 +1,14 @@
 #include "section_solver.hpp"
 
+#include "interval.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <tuple>
 #include <utility>
 
 namespace propload {
@@ -19,15 +22,39 @@ constexpr double newton_converged_step = 1e-9;
 // What a certified step of the scan keeps of s R / V at least: far above the round-off of R.
 constexpr double certified_slack = 1e-9;
 
+// A point of the scan, phi = phi0 + d, with the sines and cosines of d and of phi.
+struct ScanPoint {
+    double phi, d, sin_d, cos_d, sin, cos;
+};
+
+// The ranges of sin and cos over an interval shorter than pi, from their values at its lower end
+// and at its upper end: an extreme of sin inside it lies where cos changes sign, one of cos
+// where sin does.
+struct TrigRanges {
+    Interval sin, cos;
+};
+TrigRanges trig_ranges(double sin_low, double cos_low, double sin_high, double cos_high) {
+    TrigRanges r{{std::min(sin_low, sin_high), std::max(sin_low, sin_high)},
+                 {std::min(cos_low, cos_high), std::max(cos_low, cos_high)}};
+    if (cos_low > 0.0 && cos_high < 0.0) r.sin.high = 1.0;
+    if (cos_low < 0.0 && cos_high > 0.0) r.sin.low = -1.0;
+    if (sin_low < 0.0 && sin_high > 0.0) r.cos.high = 1.0;
+    if (sin_low > 0.0 && sin_high < 0.0) r.cos.low = -1.0;
+    return r;
+}
+double largest_magnitude(Interval r) {
+    return std::max(-r.low, r.high);
+}
+
 // The one-unknown residual in phi and what follows from it.
 class PhiResidual {
   public:
     PhiResidual(const SectionGeometry& g, const AirfoilSet::AtRadius& a, SectionInflow in)
         : geometry_(g), airfoil_(a), inflow_(in) {
         // Inflows are bounded (J <= 20): no overflow for std::hypot to guard against.
-        const double speed = std::sqrt(in.axial * in.axial + in.tangential * in.tangential);
-        sin_phi0_ = speed > 0.0 ? in.axial / speed : 0.0;
-        cos_phi0_ = speed > 0.0 ? in.tangential / speed : 1.0;
+        speed_ = std::sqrt(in.axial * in.axial + in.tangential * in.tangential);
+        sin_phi0_ = speed_ > 0.0 ? in.axial / speed_ : 0.0;
+        cos_phi0_ = speed_ > 0.0 ? in.tangential / speed_ : 1.0;
     }
 
     struct Value {
@@ -83,19 +110,119 @@ class PhiResidual {
     //   R = V (T1 - F T2),  T1 = sigma/4 (cL cos d - cD sin d),  T2 = |sin phi| sin d,
     // linear in the tip-loss factor F, which lies in [0, 1]. Where T1 and T1 - T2 have the same
     // sign, so has R whatever F: the scan, which needs only the sign, then takes it from the polar
-    // alone, without the tip loss (all of its steps but those next to a root). The margin keeps
-    // away from signs that round-off in R could turn. Returns +1 or -1, or 0 where F decides.
-    // At phi = phi0 + d, given sin phi, sin d and cos d.
-    double sign_without_tip_loss(double s, double sin_d, double cos_d, LiftDrag coeff) const {
+    // alone, without the tip loss (all of its steps but those next to a root), and |R / V| is at
+    // least the lesser of |T1| and |T1 - T2|. The margin keeps away from signs that round-off in
+    // R could turn. The sign is +1 or -1, or 0 where F decides. At phi = phi0 + d, given sin phi,
+    // sin d and cos d.
+    struct SignWithoutTipLoss {
+        double sign, t1, t2;
+        double least_per_speed() const { return std::min(std::abs(t1), std::abs(t1 - t2)); }
+    };
+    SignWithoutTipLoss sign_without_tip_loss(double s, double sin_d, double cos_d,
+                                             LiftDrag coeff) const {
         const double quarter_sigma = this->quarter_sigma();
         const double t1 = quarter_sigma * (coeff.lift * cos_d - coeff.drag * sin_d);
         const double t2 = std::abs(s) * sin_d;
         const double margin =
             1e-12 * (std::abs(s) + quarter_sigma * (std::abs(coeff.lift) + std::abs(coeff.drag)));
-        if (std::min(t1, t1 - t2) > margin) return 1.0;
-        if (std::max(t1, t1 - t2) < -margin) return -1.0;
-        return 0.0;
+        if (std::min(t1, t1 - t2) > margin) return {1.0, t1, t2};
+        if (std::max(t1, t1 - t2) < -margin) return {-1.0, t1, t2};
+        return {0.0, t1, t2};
     }
+
+    // The scan points a and b (one side of phi0, under a step apart) in increasing phi, and the
+    // ranges over [a, b] of sin and cos of d and of phi, and of |sin phi|.
+    struct Span {
+        const ScanPoint &low, &high;
+        TrigRanges of_d, of_phi;
+        Interval abs_sin_phi;
+    };
+    static Span span_of(const ScanPoint& a, const ScanPoint& b) {
+        const ScanPoint& low = a.phi < b.phi ? a : b;
+        const ScanPoint& high = a.phi < b.phi ? b : a;
+        const auto of_phi = trig_ranges(low.sin, low.cos, high.sin, high.cos);
+        const Interval s = of_phi.sin;
+        return {low, high, trig_ranges(low.sin_d, low.cos_d, high.sin_d, high.cos_d), of_phi,
+                s.low >= 0.0    ? s
+                : s.high <= 0.0 ? Interval{-s.high, -s.low}
+                                : Interval{0.0, largest_magnitude(s)}};
+    }
+
+    // The ranges of F and of u dF/du over u = |sin phi| in abs_sin (eqs. 2.32-2.33): F falls as u
+    // grows; u F_u = -(2/pi) h(f), f = c / u, h(f) = f e^-f / sqrt(1 - e^-2f), which rises to its
+    // greatest value near f = 0.797 (tip_loss_log_slope_bound) and falls beyond. From dF/dphi at
+    // sin phi = u, cos phi = 1, which is F_u.
+    struct TipLossRanges {
+        Interval factor, log_slope;
+    };
+    TipLossRanges tip_loss_over(Interval abs_sin) const {
+        const double c = geometry_.tip_loss_exponent_scale;
+        if (!(abs_sin.low > 0.0)) return {{0.0, 1.0}, {-tip_loss_log_slope_bound, 0.0}};
+        const auto at_low = prandtl_tip_loss(c, abs_sin.low, 1.0);
+        const auto at_high = prandtl_tip_loss(c, abs_sin.high, 1.0);
+        const double log_slope_low = abs_sin.low * at_low.slope;
+        const double log_slope_high = abs_sin.high * at_high.slope;
+        // f = 0.7968 (scripts/tip_loss_bounds.py), held in [0.796, 0.797]
+        const bool holds_greatest = c / abs_sin.high <= 0.797 && 0.796 <= c / abs_sin.low;
+        return {
+            {at_high.factor, at_low.factor},
+            {holds_greatest ? -tip_loss_log_slope_bound : std::min(log_slope_low, log_slope_high),
+             std::max(log_slope_low, log_slope_high)}};
+    }
+
+    // The range of d(R / V)/d phi between the scan points a and b, where the airfoil has
+    // ranges there. With u = |sin phi| and d(cL)/d phi = -cL' (eq. 2.2):
+    //   d T1 / d phi = sigma/4 (-cL' cos d - cL sin d + cD' sin d - cD cos d),
+    //   d (F T2) / d phi = (u F_u) u' sin d + F (u' sin d + u cos d),  u' = sgn(sin phi) cos phi,
+    // with the ranges of u F_u and F from tip_loss_over.
+    std::optional<Interval> slope_between(const ScanPoint& a, const ScanPoint& b) const {
+        const Span span = span_of(a, b);
+        const double alpha_low = geometry_.theta_rad - span.high.phi;
+        const double alpha_high = geometry_.theta_rad - span.low.phi;
+        const auto polar = airfoil_.ranges_over(alpha_low, alpha_high);
+        if (!polar) return {};
+        const Interval sin_d = span.of_d.sin, cos_d = span.of_d.cos;
+        const Interval t1 =
+            quarter_sigma() * (polar->drag_slope * sin_d - polar->lift_slope * cos_d -
+                               polar->lift * sin_d - polar->drag * cos_d);
+        const Interval cos_phi = span.of_phi.cos, sin_phi = span.of_phi.sin;
+        const double cos_phi_max = largest_magnitude(cos_phi);
+        const Interval u_slope = sin_phi.low >= 0.0    ? cos_phi
+                                 : sin_phi.high <= 0.0 ? -1.0 * cos_phi
+                                                       : Interval{-cos_phi_max, cos_phi_max};
+        const auto tip_loss = tip_loss_over(span.abs_sin_phi);
+        const Interval t2 = tip_loss.log_slope * u_slope * sin_d +
+                            tip_loss.factor * (u_slope * sin_d + span.abs_sin_phi * cos_d);
+        return t1 - t2;
+    }
+
+    // A bound of |d2(R / V)/d phi2| between the scan points a and b, from the airfoil's greatest
+    // magnitudes over the cells there (AirfoilSet::AtRadius::curvature_coefficient_over), where
+    // sin phi keeps its sign (|sin phi| is smooth) and the airfoil has them. From
+    //   d2 T1 / d phi2 = sigma/4 (cL'' cos d + 2 cL' sin d - cL cos d - cD'' sin d - 2 cD' cos d
+    //                    + cD sin d),
+    // and with P = F u, u = |sin phi|, F T2 = P sin d:
+    //   (F T2)'' = P'' sin d + 2 P' cos d - P sin d,  P' = (u F_u + F) u',
+    //   P'' = (2 F_u + u F_uu) u'^2 - (u F_u + F) u,  2 F_u + u F_uu = G2(f) f^2 / u = G2(f) f^3 /
+    //   c,
+    // G2 = d2F/df2 (f = c / u, eq. 2.33), u F_u + F in [-tip_loss_log_slope_bound, 1], and
+    // |G2| f^3 / c and |G2| f^2 / u bounded (tip_loss.hpp).
+    std::optional<double> curvature_bound(const ScanPoint& a, const ScanPoint& b) const {
+        const Span span = span_of(a, b);
+        if (!(span.abs_sin_phi.low > 0.0)) return {};
+        const auto polar = airfoil_.curvature_coefficient_over(geometry_.theta_rad - span.high.phi,
+                                                               geometry_.theta_rad - span.low.phi);
+        if (!polar) return {};
+        const double sin_d = largest_magnitude(span.of_d.sin);
+        const double cos_d = largest_magnitude(span.of_d.cos);
+        const double u = span.abs_sin_phi.high;
+        const double tip = std::min(tip_loss_curvature_per_c / geometry_.tip_loss_exponent_scale,
+                                    tip_loss_curvature_per_u / span.abs_sin_phi.low);
+        return quarter_sigma() * *polar + (tip + 2.0 * u) * sin_d + 2.0 * cos_d;
+    }
+
+    // R / V from R.
+    double per_speed(double r) const { return r / speed_; }
 
     // sin and cos of phi0 = atan2(lambda_x, lambda_t)
     double sin_phi0() const { return sin_phi0_; }
@@ -123,6 +250,7 @@ class PhiResidual {
     const SectionGeometry& geometry_;
     const AirfoilSet::AtRadius& airfoil_;
     SectionInflow inflow_;
+    double speed_;
     double sin_phi0_, cos_phi0_; // of phi0 = atan2(lambda_x, lambda_t)
 };
 
@@ -194,6 +322,8 @@ bool sign_change(double a, double b) {
 constexpr int scan_steps = 181;
 // Steps certified on either side of phi0: cos d >= 1/2.
 constexpr double max_certified = pi / 3.0;
+// The scan steps that one bound of R's curvature covers (solve_section).
+constexpr int curvature_cover_steps = 8;
 // Kept from a run's or a cell's ends, so that a scan angle rounded past a knot is still inside.
 constexpr double knot_margin = 1e-12;
 
@@ -206,6 +336,54 @@ const std::array<SinCos, scan_steps>& scan_offsets() {
         return table;
     }();
     return offsets;
+}
+
+// R / V at a scan point.
+double per_speed_at(const PhiResidual& residual, const ScanPoint& p) {
+    return residual.per_speed(residual.residual_only(p.sin, p.cos, residual.lift_drag_at(p.phi)));
+}
+
+// Whether R keeps the sign `sign` between near and far, given R / V there (of that sign): where
+// its ends exceed what its curvature lets it lose between them (R / V >= its linear
+// interpolation - M (phi - a)(b - phi) / 2 >= the lesser end - M h^2 / 8,
+// PhiResidual::curvature_bound); where it is monotone there (PhiResidual::slope_between); or
+// where they exceed what its slope lets it lose, s R(phi) >= max(s R(a) - G (phi - a),
+// s R(b) - G (b - phi)) >= (s R(a) + s R(b) - G h) / 2. Also where the airfoil has no ranges
+// there: such steps are taken as the scan always took them.
+bool keeps_sign(const PhiResidual& residual, const ScanPoint& near, const ScanPoint& far,
+                double sign, double at_near, double at_far) {
+    const double h = std::abs(far.d - near.d);
+    const double lesser = std::min(sign * at_near, sign * at_far);
+    const auto curvature = residual.curvature_bound(near, far);
+    if (curvature && lesser > *curvature * h * h / 8.0 + certified_slack) return true;
+    const auto slope = residual.slope_between(near, far);
+    if (!slope || slope->low > 0.0 || slope->high < 0.0) return true;
+    return sign * (at_near + at_far) - largest_magnitude(*slope) * h > 2.0 * certified_slack;
+}
+
+// Where two roots lie within one scan step, R has one sign at both of the step's ends and the
+// scan would pass them by (a pair 0.4 deg apart near static thrust: which root a section took
+// then depended on where the scan's points fell, and the integrals over the blade on the scan's
+// alignment). A step where R is not shown to keep its sign (keeps_sign) is halved, down to 1/64
+// of a step, until each part keeps it or its ends change sign. Returns the ends of the part
+// nearest phi0 that changes sign, or none. R / V has the sign `sign` at near and far, and the
+// values at_near and at_far.
+constexpr int hidden_root_depth = 6;
+std::optional<std::pair<ScanPoint, ScanPoint>>
+hidden_sign_change(const PhiResidual& residual, const ScanPoint& near, const ScanPoint& far,
+                   double sign, double at_near, double at_far, int depth = 0) {
+    if (keeps_sign(residual, near, far, sign, at_near, at_far) || depth == hidden_root_depth)
+        return {};
+    const double half = 0.5 * (far.d - near.d);
+    const SinCos sin_cos = rotated({near.sin, near.cos}, half);
+    const SinCos sin_cos_d = rotated({near.sin_d, near.cos_d}, half);
+    const ScanPoint mid{near.phi + half, near.d + half, sin_cos_d.sin,
+                        sin_cos_d.cos,   sin_cos.sin,   sin_cos.cos};
+    const double at_mid = per_speed_at(residual, mid);
+    if (sign_change(sign, at_mid)) return std::pair{near, mid};
+    if (auto found = hidden_sign_change(residual, near, mid, sign, at_near, at_mid, depth + 1))
+        return found;
+    return hidden_sign_change(residual, mid, far, sign, at_mid, at_far, depth + 1);
 }
 
 // The scan steps on the side of phi0 where sin d has cL's sign (the side that carries the root)
@@ -243,10 +421,11 @@ int loaded_side_steps(const PhiResidual& residual, const AirfoilSet::AtRadius& a
     return steps;
 }
 
-} // namespace
-
-SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet::AtRadius& airfoil,
-                              SectionInflow inflow) {
+// solve_section, compiled for each RootSearch: the default scan computes none of what the search
+// for root pairs needs.
+template <RootSearch search>
+SectionSolution solve(const SectionGeometry& geometry, const AirfoilSet::AtRadius& airfoil,
+                      SectionInflow inflow) {
     const PhiResidual residual(geometry, airfoil, inflow);
     // No flow, or so little that every root would be trivial (lambda_p^2 below the tolerance of
     // eq. 3.2 needs an inflow as small): where the retreating blade of a disk edgewise to the flow
@@ -264,24 +443,45 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     // cosine by angle addition from those of d (also those of a bracket's lower end, from which
     // the root's refinement rotates its own).
     const auto& offsets = scan_offsets();
-    struct ScanPoint {
-        double phi, sin_d, cos_d, sin, cos;
-    };
     const auto point_at = [&](int k, double direction) {
+        const double d = direction * k * scan_step;
         const double sin_d = direction * offsets[k].sin, cos_d = offsets[k].cos;
-        return ScanPoint{phi0 + direction * k * scan_step, sin_d, cos_d,
-                         sin_phi0 * cos_d + cos_phi0 * sin_d, cos_phi0 * cos_d - sin_phi0 * sin_d};
+        return ScanPoint{phi0 + d,
+                         d,
+                         sin_d,
+                         cos_d,
+                         sin_phi0 * cos_d + cos_phi0 * sin_d,
+                         cos_phi0 * cos_d - sin_phi0 * sin_d};
     };
-    // R at a scan point, or only its sign (PhiResidual::sign_without_tip_loss)
+    // What the scan knows at a point: R, or only its sign (PhiResidual::sign_without_tip_loss),
+    // and a lower bound of |R / V| (NaN: not known).
+    struct Scanned {
+        double value;
+        bool is_sign;
+        double least_per_speed;
+    };
     const auto scanned = [&](const ScanPoint& p, const LiftDrag& coeff) {
-        const double sign = residual.sign_without_tip_loss(p.sin, p.sin_d, p.cos_d, coeff);
-        return std::pair{sign != 0.0 ? sign : residual.residual_only(p.sin, p.cos, coeff),
-                         sign != 0.0};
+        const auto without = residual.sign_without_tip_loss(p.sin, p.sin_d, p.cos_d, coeff);
+        if constexpr (search == RootSearch::scan) {
+            if (without.sign != 0.0) return Scanned{without.sign, true, 0.0};
+            return Scanned{residual.residual_only(p.sin, p.cos, coeff), false, 0.0};
+        }
+        if (without.sign != 0.0) return Scanned{without.sign, true, without.least_per_speed()};
+        const double r = residual.residual_only(p.sin, p.cos, coeff);
+        return Scanned{r, false, residual.per_speed(std::abs(r))};
     };
-    const auto [at_phi0, phi0_is_sign] = scanned(point_at(0, 1.0), residual.lift_drag_at(phi0));
-    // R or its sign at the last scan point of each side
-    double previous[2] = {at_phi0, at_phi0};
-    bool previous_is_sign[2] = {phi0_is_sign, phi0_is_sign};
+    // Per side: what is known at the last scan point, the steps certified from phi0, and a bound of
+    // R's curvature (PhiResidual::curvature_bound, NaN: none) over the steps up to curvature_end,
+    // taken curvature_cover_steps at a time, so that one bound serves the side's steps before the
+    // root.
+    struct Side {
+        Scanned last;
+        int certified = 0;
+        double curvature = 0.0;
+        int curvature_end = 0;
+    };
+    const Scanned at_phi0 = scanned(point_at(0, 1.0), residual.lift_drag_at(phi0));
+    Side sides[2] = {{at_phi0}, {at_phi0}};
     // With d = phi - phi0, R = V (T1 - F T2) (PhiResidual::sign_without_tip_loss). On the side
     // where sin d has the sign opposite to cL's, T1 and -F T2 both have cL's sign while cL keeps
     // it, cD >= 0 and cos d > 0: that side has no root while the angle of attack
@@ -292,17 +492,16 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     const LiftSignRun run = airfoil.lift_sign_run(alpha0); // eq. 2.2
     const int quiet_side = run.sign > 0.0 ? 1 : 0; // cL > 0: the side d < 0, where alpha_b grows
     const double quiet_extent = run.sign > 0.0 ? run.high_rad - alpha0 : alpha0 - run.low_rad;
-    int certified[2] = {0, 0};
     if (run.sign != 0.0) {
-        certified[quiet_side] = static_cast<int>(
+        sides[quiet_side].certified = static_cast<int>(
             std::max(0.0, std::min(quiet_extent, max_certified) - knot_margin) / scan_step);
-        certified[1 - quiet_side] = loaded_side_steps(residual, airfoil, alpha0, run.sign);
+        sides[1 - quiet_side].certified = loaded_side_steps(residual, airfoil, alpha0, run.sign);
     }
     // A side's last certified point has R of cL's sign: only that sign is known there.
     for (int side = 0; side < 2; ++side) {
-        if (certified[side] == 0) continue;
-        previous[side] = run.sign;
-        previous_is_sign[side] = true;
+        Side& on = sides[side];
+        if (on.certified == 0) continue;
+        on.last = {run.sign, true, std::numeric_limits<double>::quiet_NaN()};
     }
     // Empty at the start of every step (a step that finds a root returns). Declared out of the
     // loop: constructed in it, the empty optional's storage was cleared at every step (GCC: a
@@ -311,23 +510,57 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
     std::optional<Root> found;
     for (int k = 1; k < scan_steps; ++k) {
         for (int side = 0; side < 2; ++side) {
-            if (k <= certified[side]) continue;
+            Side& on = sides[side];
+            if (k <= on.certified) continue;
             const double direction = side == 0 ? 1.0 : -1.0;
             const ScanPoint b = point_at(k, direction);
             const auto coeff_b = residual.lift_drag_at(b.phi);
-            auto [rb, b_is_sign] = scanned(b, coeff_b);
-            double ra = previous[side];
-            const bool a_is_sign = previous_is_sign[side];
-            previous[side] = rb;
-            previous_is_sign[side] = b_is_sign;
-            if (!sign_change(ra, rb)) continue;
-            // The bracket's ends with their values, for the first secant step.
-            const ScanPoint a = point_at(k - 1, direction);
-            if (a_is_sign) ra = residual.residual_only(a.sin, a.cos, residual.lift_drag_at(a.phi));
-            if (b_is_sign) rb = residual.residual_only(b.sin, b.cos, coeff_b);
-            const Root root = a.phi < b.phi
-                                  ? refine_root(residual, {a.phi, b.phi, ra, rb}, {a.sin, a.cos})
-                                  : refine_root(residual, {b.phi, a.phi, rb, ra}, {b.sin, b.cos});
+            Scanned at_a = on.last;
+            const Scanned at_b = scanned(b, coeff_b);
+            on.last = at_b;
+            // The bracket's ends with their values, for the first secant step (the point before
+            // b only where it is needed).
+            ScanPoint a{}, c = b;
+            const auto point_a = [&] { return a = point_at(k - 1, direction); };
+            double ra = at_a.value, rb = at_b.value;
+            const auto value_at = [&](const ScanPoint& p) {
+                return residual.residual_only(p.sin, p.cos, residual.lift_drag_at(p.phi));
+            };
+            if (sign_change(ra, rb)) {
+                point_a();
+                if (at_a.is_sign) ra = value_at(a);
+                if (at_b.is_sign) rb = residual.residual_only(b.sin, b.cos, coeff_b);
+            } else {
+                if constexpr (search == RootSearch::scan) continue;
+                // R keeps its sign over the step where its ends' magnitudes exceed what its
+                // curvature lets it lose between them: R / V >= its linear interpolation -
+                // M (phi - a)(b - phi) / 2 >= the lesser end - M h^2 / 8.
+                if (std::isnan(at_a.least_per_speed))
+                    at_a = scanned(point_a(), residual.lift_drag_at(a.phi));
+                if (k > on.curvature_end) {
+                    on.curvature_end = std::min(k - 1 + curvature_cover_steps, scan_steps - 1);
+                    on.curvature = residual
+                                       .curvature_bound(point_at(k - 1, direction),
+                                                        point_at(on.curvature_end, direction))
+                                       .value_or(std::numeric_limits<double>::quiet_NaN());
+                }
+                if (std::min(at_a.least_per_speed, at_b.least_per_speed) >
+                    on.curvature * scan_step * scan_step / 8.0 + certified_slack)
+                    continue;
+                point_a();
+                const auto per_speed = [&](const Scanned& at, const ScanPoint& p) {
+                    return at.is_sign ? per_speed_at(residual, p) : residual.per_speed(at.value);
+                };
+                const auto hidden = hidden_sign_change(residual, a, b, rb > 0.0 ? 1.0 : -1.0,
+                                                       per_speed(at_a, a), per_speed(at_b, b));
+                if (!hidden) continue;
+                std::tie(a, c) = *hidden;
+                ra = value_at(a);
+                rb = value_at(c);
+            }
+            const Root root = a.phi < c.phi
+                                  ? refine_root(residual, {a.phi, c.phi, ra, rb}, {a.sin, a.cos})
+                                  : refine_root(residual, {c.phi, a.phi, rb, ra}, {c.sin, c.cos});
             if (!residual.valid(root.at_root)) continue;
             const double phi = root.at_root.state.phi;
             if (!found || std::abs(phi - phi0) < std::abs(found->at_root.state.phi - phi0))
@@ -339,6 +572,14 @@ SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet:
         }
     }
     return {evaluate_section_equations(geometry, airfoil, inflow, 0.0, 0.0), SectionStatus::failed};
+}
+
+} // namespace
+
+SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet::AtRadius& airfoil,
+                              SectionInflow inflow, RootSearch search) {
+    return search == RootSearch::scan ? solve<RootSearch::scan>(geometry, airfoil, inflow)
+                                      : solve<RootSearch::resolve_pairs>(geometry, airfoil, inflow);
 }
 
 int count_section_solutions(const SectionGeometry& geometry, const AirfoilSet::AtRadius& airfoil,

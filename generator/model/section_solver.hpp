@@ -13,7 +13,9 @@
 // Rule for several solutions (reading notes): the solution taken is the one whose phi lies
 // nearest to the undisturbed inflow angle phi0 = atan2(lambda_x, lambda_t), i.e. the least
 // induced state, found by stepping outwards from phi0 in 1 deg steps on both sides (the + side
-// first at equal distance). Solutions closer to each other than the step are not resolved.
+// first at equal distance). By default (RootSearch::scan) two solutions within one step, where R
+// keeps its sign at both of the step's ends, are not resolved; RootSearch::resolve_pairs searches
+// every step before the root that it cannot show root-free, down to 1/64 of a step.
 //
 // In each bracket so found, Newton's method on R(phi) (dR/dphi from the polar slopes and dF/dphi
 // of appendix A) converges to the root; a step that would leave the bracket is replaced by
@@ -37,8 +39,14 @@ struct SectionSolution {
     SectionStatus status;
 };
 
+// How the scan treats a step over which R keeps its sign at both ends.
+enum class RootSearch {
+    scan,          // takes it as root-free (the default)
+    resolve_pairs, // searches it for a pair of roots where it cannot show it root-free
+};
+
 SectionSolution solve_section(const SectionGeometry& geometry, const AirfoilSet::AtRadius& airfoil,
-                              SectionInflow inflow);
+                              SectionInflow inflow, RootSearch search = RootSearch::scan);
 
 // Number of distinct valid solutions on the whole circle of phi, found by a 1 deg scan (used to
 // report how much of the disk admits several solutions; costs 360 airfoil look-ups).

@@ -220,7 +220,8 @@ std::vector<UnsteadyResult> unsteady_derivatives(const Propeller& propeller,
     const auto solve = [&](const SectionGeometry& g, const AirfoilSet::AtRadius& airfoil,
                            const Azimuth& azimuth) {
         auto solution =
-            solve_section(g, airfoil, inflow_field.at(g.radius_ratio, azimuth.sin, azimuth.cos));
+            solve_section(g, airfoil, inflow_field.at(g.radius_ratio, azimuth.sin, azimuth.cos),
+                          options.root_search);
         result.counts.add(solution.status);
         return solution;
     };

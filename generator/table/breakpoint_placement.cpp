@@ -34,12 +34,12 @@ Placement place_breakpoints(const PlacementModel& model, const GridAxes& start, 
                             std::size_t max_nodes) {
     Placement result;
     result.axes = start;
-    struct Interval {
+    struct AxisInterval {
         std::size_t axis;
         double low, high;
     };
     std::array<std::vector<std::pair<double, double>>, 3> lines; // per axis: the other two
-    std::vector<Interval> queue;
+    std::vector<AxisInterval> queue;
     for (std::size_t axis = 0; axis < 3; ++axis) {
         for (const double vb : start[(axis + 1) % 3])
             for (const double vc : start[(axis + 2) % 3])
@@ -56,7 +56,7 @@ Placement place_breakpoints(const PlacementModel& model, const GridAxes& start, 
             for (const auto& line : lines[q.axis])
                 midpoints.push_back(node_on_line(q.axis, 0.5 * (q.low + q.high), line));
         model.evaluate(midpoints);
-        std::vector<std::pair<double, Interval>> over_target;
+        std::vector<std::pair<double, AxisInterval>> over_target;
         for (const auto& q : queue) {
             const double mid = 0.5 * (q.low + q.high);
             double error = 0.0;

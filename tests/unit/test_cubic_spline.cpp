@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 using propload::CubicSpline;
@@ -98,16 +99,26 @@ BOOST_AUTO_TEST_CASE(cell_is_the_one_holding_x) {
     }
 }
 
-// A cell's bounds hold every value of the spline on the cell, sampled densely, and are reached
-// there (to the sampling's resolution): through data with turning points inside cells.
-BOOST_AUTO_TEST_CASE(cell_bounds_hold_the_cell_and_are_reached) {
-    std::mt19937 random(5);
+namespace {
+
+// 40 knots at random gaps in [0.1, 1] with random values in [-1, 1]: turning points inside cells.
+std::pair<std::vector<double>, std::vector<double>> random_knots(unsigned seed) {
+    std::mt19937 random(seed);
     std::uniform_real_distribution<double> value(-1.0, 1.0), gap(0.1, 1.0);
     std::vector<double> x{0.0}, y{value(random)};
     for (int k = 1; k < 40; ++k) {
         x.push_back(x.back() + gap(random));
         y.push_back(value(random));
     }
+    return {x, y};
+}
+
+} // namespace
+
+// A cell's bounds hold every value of the spline on the cell, sampled densely, and are reached
+// there (to the sampling's resolution): through data with turning points inside cells.
+BOOST_AUTO_TEST_CASE(cell_bounds_hold_the_cell_and_are_reached) {
+    const auto [x, y] = random_knots(5);
     const propload::CubicSpline spline(x, y);
     BOOST_TEST(spline.cell_count() == x.size() - 1);
     int turning_inside = 0;
@@ -129,4 +140,44 @@ BOOST_AUTO_TEST_CASE(cell_bounds_hold_the_cell_and_are_reached) {
             low < std::min(y[i], y[i + 1]) - 1e-6 || high > std::max(y[i], y[i + 1]) + 1e-6;
     }
     BOOST_TEST(turning_inside > 5); // the turning points were tested, not only the ends
+}
+
+// A cell's slope bounds hold every slope of the spline on the cell, sampled densely, and are
+// reached there; its greatest |y''| holds the second differences of the sampled slopes, and is
+// reached at one of the cell's ends (y'' is linear in a cell).
+BOOST_AUTO_TEST_CASE(slope_and_curvature_bounds_hold_the_cell_and_are_reached) {
+    const auto [x, y] = random_knots(8);
+    const propload::CubicSpline spline(x, y);
+    int vertex_inside = 0;
+    for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+        const auto bounds = spline.slope_bounds_in_cell(i);
+        const double h = x[i + 1] - x[i];
+        constexpr int samples = 4000;
+        double low = 1e300, high = -1e300, curvature = 0.0;
+        double previous = spline.value_and_slope(x[i] + 1e-12).slope;
+        for (int j = 0; j <= samples; ++j) {
+            const double v = x[i] + h * std::clamp(j / double(samples), 1e-12, 1.0 - 1e-12);
+            const double slope = spline.value_and_slope(v).slope;
+            low = std::min(low, slope);
+            high = std::max(high, slope);
+            if (j > 0) curvature = std::max(curvature, std::abs(slope - previous) / (h / samples));
+            previous = slope;
+        }
+        BOOST_TEST_CONTEXT("cell " << i) {
+            BOOST_TEST(bounds.low <= low + 1e-12);
+            BOOST_TEST(bounds.high >= high - 1e-12);
+            BOOST_TEST(bounds.low >= low - 1e-6);
+            BOOST_TEST(bounds.high <= high + 1e-6);
+            const double largest = spline.largest_curvature_in_cell(i);
+            BOOST_TEST(largest >= curvature * (1.0 - 1e-6));
+            BOOST_TEST(largest <= curvature * (1.0 + 1e-2) + 1e-9);
+        }
+        const double at_ends_low = std::min(spline.value_and_slope(x[i] + 1e-12).slope,
+                                            spline.value_and_slope(x[i + 1] - 1e-12).slope);
+        vertex_inside += low < at_ends_low - 1e-6 ||
+                         high > std::max(spline.value_and_slope(x[i] + 1e-12).slope,
+                                         spline.value_and_slope(x[i + 1] - 1e-12).slope) +
+                                    1e-6;
+    }
+    BOOST_TEST(vertex_inside > 5); // the vertices were tested, not only the ends
 }

@@ -176,3 +176,54 @@ BOOST_AUTO_TEST_CASE(cells_are_visited_in_order_with_their_bounds) {
                            [&](const PolarCellBounds&) { return ++outside; });
     BOOST_TEST(outside == 0);
 }
+
+// The ranges of cL, cD and their slopes over an interval of angles hold every value the polar
+// takes there, sampled densely (slopes from at(), values checked against them); the curvature
+// coefficient holds |cL''| + 2 |cL'| + |cL| + |cD''| + 2 |cD'| + |cD| at every sample (cL'' and
+// cD'' from differences of the slopes). None beyond the table, or where at() wraps.
+BOOST_AUTO_TEST_CASE(ranges_over_an_interval_hold_the_polar_there) {
+    for (const char* name : {"thesis_listing31", "apc10x7sf"}) {
+        const auto& polar = test::bundled_case(name).airfoils().sections()[0].polar;
+        const auto& alpha = polar.table().alpha_rad;
+        const double low_end = std::max(alpha.front(), -pi), high_end = std::min(alpha.back(), pi);
+        std::mt19937 random(23);
+        std::uniform_real_distribution<double> inside(low_end + 1e-6, high_end - 0.05),
+            width(0.0, 0.05);
+        for (int k = 0; k < 200; ++k) {
+            const double low = inside(random), high = low + width(random);
+            const auto ranges = polar.ranges_over(low, high);
+            const auto coefficient = polar.curvature_coefficient_over(low, high);
+            BOOST_TEST_CONTEXT(name << " [" << low << ", " << high << "]") {
+                BOOST_TEST_REQUIRE(ranges.has_value());
+                BOOST_TEST_REQUIRE(coefficient.has_value());
+                const auto holds = [](Interval r, double v) {
+                    return r.low <= v + 1e-12 && v <= r.high + 1e-12;
+                };
+                constexpr int samples = 400;
+                const double step = (high - low) / samples;
+                for (int j = 0; j <= samples; ++j) {
+                    const double a = low + step * j;
+                    const auto c = polar.at(a);
+                    BOOST_TEST(holds(ranges->lift, c.lift));
+                    BOOST_TEST(holds(ranges->drag, c.drag));
+                    BOOST_TEST(holds(ranges->lift_slope, c.lift_slope));
+                    BOOST_TEST(holds(ranges->drag_slope, c.drag_slope));
+                    if (j == 0 || step < 1e-9) continue;
+                    const auto before = polar.at(a - step);
+                    const double lift_curvature = std::abs(c.lift_slope - before.lift_slope) / step;
+                    const double drag_curvature = std::abs(c.drag_slope - before.drag_slope) / step;
+                    BOOST_TEST(*coefficient * (1.0 + 1e-9) >=
+                               lift_curvature + 2.0 * std::abs(c.lift_slope) + std::abs(c.lift) +
+                                   drag_curvature + 2.0 * std::abs(c.drag_slope) +
+                                   std::abs(c.drag));
+                }
+            }
+        }
+        BOOST_TEST(!polar.ranges_over(alpha.back() + 0.01, alpha.back() + 0.02).has_value());
+        BOOST_TEST(!polar.curvature_coefficient_over(-4.0, -3.9).has_value());
+    }
+    // a table short of the circle, continued beyond its ends by at(): no ranges there
+    const auto plate = flat_plate(-90.0, 90.0);
+    BOOST_TEST(!plate.ranges_over(100.0 * pi / 180.0, 101.0 * pi / 180.0).has_value());
+    BOOST_TEST(plate.ranges_over(10.0 * pi / 180.0, 11.0 * pi / 180.0).has_value());
+}

@@ -8,6 +8,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <vector>
 
@@ -56,18 +57,21 @@ double angular_distance(double a, double b) {
 
 } // namespace
 
-// Up to alpha 50 deg: at 60-75 deg a few sections of the APC 10x7 SF (J 0.9, x 0.3) have two
-// roots within one scan step, nearer than the one the 1 deg scan finds (README, "Section
-// solver"), for the solver of every version so far.
-BOOST_AUTO_TEST_CASE(solution_satisfies_equations_and_rule) {
+namespace {
+
+// The solution satisfies eqs. 2.50-2.51, its state is the one its induced velocities define, and
+// it is the valid solution nearest phi0, over a grid of sections of three bundled cases.
+void check_solutions_and_rule(RootSearch search, std::initializer_list<double> advance_ratios,
+                              std::initializer_list<double> alphas_deg,
+                              std::initializer_list<double> radius_ratios) {
     long checked = 0, multiple = 0;
     for (const char* name : {"navy5868-9", "apc10x7sf", "beaver"}) {
         const auto& p = test::bundled_case(name);
         const double R = p.geometry().tip_radius_m;
-        for (const double J : {0.0, 0.4, 0.9, 1.6}) {
+        for (const double J : advance_ratios) {
             for (const double pitch_deg : {0.0, 15.0, 35.0}) {
-                for (const double alpha_deg : {0.0, 30.0, 50.0}) {
-                    for (const double x : {0.3, 0.55, 0.8, 0.95}) {
+                for (const double alpha_deg : alphas_deg) {
+                    for (const double x : radius_ratios) {
                         for (const double gamma : {0.0, 2.0}) {
                             const OperatingPoint op{J, pitch_deg * test::deg, alpha_deg * test::deg,
                                                     0.0};
@@ -75,7 +79,7 @@ BOOST_AUTO_TEST_CASE(solution_satisfies_equations_and_rule) {
                             const auto airfoil =
                                 p.airfoils().at_radius(p.geometry().ndr_of_radius(x * R));
                             const auto in = Propeller::inflow(op, x, gamma);
-                            const auto sol = solve_section(g, airfoil, in);
+                            const auto sol = solve_section(g, airfoil, in, search);
                             BOOST_TEST_CONTEXT(name << " J " << J << " pitch " << pitch_deg
                                                     << " alpha " << alpha_deg << " x " << x
                                                     << " gamma " << gamma) {
@@ -120,6 +124,23 @@ BOOST_AUTO_TEST_CASE(solution_satisfies_equations_and_rule) {
     }
     BOOST_TEST_MESSAGE(checked << " sections checked, " << multiple << " with several solutions");
     BOOST_TEST(checked > 500);
+}
+
+} // namespace
+
+// The default scan, up to alpha 50 deg: at 60-75 deg, and near static thrust (J 0.08, x 0.28), a
+// few sections of the APC 10x7 SF have two roots within one scan step, nearer than the one it
+// finds (README, "Section solver").
+BOOST_AUTO_TEST_CASE(solution_satisfies_equations_and_rule) {
+    check_solutions_and_rule(RootSearch::scan, {0.0, 0.4, 0.9, 1.6}, {0.0, 30.0, 50.0},
+                             {0.3, 0.55, 0.8, 0.95});
+}
+
+// With the search for root pairs, the rule holds there too (it fails there for the default
+// scan).
+BOOST_AUTO_TEST_CASE(the_search_for_root_pairs_keeps_the_rule_where_the_scan_does_not) {
+    check_solutions_and_rule(RootSearch::resolve_pairs, {0.0, 0.08, 0.4, 0.9, 1.6},
+                             {0.0, 30.0, 50.0, 60.0, 75.0}, {0.28, 0.3, 0.55, 0.8, 0.95});
 }
 
 // A disk edgewise to the flow (theta = 90 deg) at lambda = x: the retreating blade's section at

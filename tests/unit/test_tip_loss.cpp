@@ -75,3 +75,40 @@ BOOST_AUTO_TEST_CASE(tip_loss_to_round_off_over_the_whole_range) {
     BOOST_TEST(below <= above);
     BOOST_TEST(above - below <= 4e-16);
 }
+
+// The bounds of F's derivatives in u = |sin phi| (tip_loss.hpp) hold against central differences
+// of the factor over u and c = exponent_scale spanning the blade (c -> 0 at the tip), and are
+// reached where f = c / u takes the value that maximises each.
+BOOST_AUTO_TEST_CASE(bounds_of_the_derivatives_in_u_hold_and_are_reached) {
+    const auto factor = [](double c, double u) {
+        return prandtl_tip_loss(c, u, std::sqrt(1.0 - u * u)).factor;
+    };
+    double log_slope_reached = 0.0, per_u_reached = 0.0, per_c_reached = 0.0;
+    for (const double c : {1e-3, 1e-2, 0.05, 0.2, 0.7, 2.0}) {
+        for (int k = 0; k <= 400; ++k) {
+            // u log-spaced over [1e-3, 0.999], and u where f = 0.797, 1.86 and 2.98
+            const double spaced = 1e-3 * std::pow(999.0, k / 400.0);
+            for (const double u : {spaced, c / 0.797, c / 1.862, c / 2.977}) {
+                if (!(u >= 1e-3 && u <= 0.999)) continue;
+                const double h = 1e-4 * u;
+                const double minus = factor(c, u - h), mid = factor(c, u), plus = factor(c, u + h);
+                const double slope = (plus - minus) / (2.0 * h);
+                const double second = (plus - 2.0 * mid + minus) / (h * h);
+                const double log_slope = std::abs(u * slope);
+                const double curvature = std::abs(2.0 * slope + u * second);
+                BOOST_TEST_CONTEXT("c " << c << " u " << u) {
+                    BOOST_TEST(slope <= 1e-9);
+                    BOOST_TEST(log_slope <= tip_loss_log_slope_bound * (1.0 + 1e-6));
+                    BOOST_TEST(curvature * u <= tip_loss_curvature_per_u * (1.0 + 1e-4) + 1e-6);
+                    BOOST_TEST(curvature * c <= tip_loss_curvature_per_c * (1.0 + 1e-4) + 1e-6);
+                }
+                log_slope_reached = std::max(log_slope_reached, log_slope);
+                per_u_reached = std::max(per_u_reached, curvature * u);
+                per_c_reached = std::max(per_c_reached, curvature * c);
+            }
+        }
+    }
+    BOOST_TEST(log_slope_reached >= 0.999 * tip_loss_log_slope_bound);
+    BOOST_TEST(per_u_reached >= 0.99 * tip_loss_curvature_per_u);
+    BOOST_TEST(per_c_reached >= 0.99 * tip_loss_curvature_per_c);
+}
