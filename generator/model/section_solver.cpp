@@ -203,8 +203,8 @@ class PhiResidual {
     //                    + cD sin d),
     // and with P = F u, u = |sin phi|, F T2 = P sin d:
     //   (F T2)'' = P'' sin d + 2 P' cos d - P sin d,  P' = (u F_u + F) u',
-    //   P'' = (2 F_u + u F_uu) u'^2 - (u F_u + F) u,  2 F_u + u F_uu = G2(f) f^2 / u = G2(f) f^3 /
-    //   c,
+    //   P'' = (2 F_u + u F_uu) u'^2 - (u F_u + F) u,
+    //   2 F_u + u F_uu = G2(f) f^2 / u = G2(f) f^3 / c,
     // G2 = d2F/df2 (f = c / u, eq. 2.33), u F_u + F in [-tip_loss_log_slope_bound, 1], and
     // |G2| f^3 / c and |G2| f^2 / u bounded (tip_loss.hpp).
     std::optional<double> curvature_bound(const ScanPoint& a, const ScanPoint& b) const {
