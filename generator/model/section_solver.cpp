@@ -105,6 +105,10 @@ class PhiResidual {
         const auto [A, B] = force_terms(s, c, F, coeff);
         return inflow_.axial * B - inflow_.tangential * A;
     }
+    // The same at a scan point.
+    double residual_only(const ScanPoint& p) const {
+        return residual_only(p.sin, p.cos, lift_drag_at(p.phi));
+    }
 
     // With d = phi - phi0 (lambda_x = V sin phi0, lambda_t = V cos phi0) the residual reads
     //   R = V (T1 - F T2),  T1 = sigma/4 (cL cos d - cD sin d),  T2 = |sin phi| sin d,
@@ -130,19 +134,20 @@ class PhiResidual {
         return {0.0, t1, t2};
     }
 
-    // The scan points a and b (one side of phi0, under a step apart) in increasing phi, and the
-    // ranges over [a, b] of sin and cos of d and of phi, and of |sin phi|.
+    // Between the scan points a and b (one side of phi0, under a step apart): the angles of
+    // attack there (eq. 2.2), and the ranges of sin and cos of d and of phi, and of |sin phi|.
     struct Span {
-        const ScanPoint &low, &high;
+        double alpha_low, alpha_high;
         TrigRanges of_d, of_phi;
         Interval abs_sin_phi;
     };
-    static Span span_of(const ScanPoint& a, const ScanPoint& b) {
+    Span span_of(const ScanPoint& a, const ScanPoint& b) const {
         const ScanPoint& low = a.phi < b.phi ? a : b;
         const ScanPoint& high = a.phi < b.phi ? b : a;
         const auto of_phi = trig_ranges(low.sin, low.cos, high.sin, high.cos);
         const Interval s = of_phi.sin;
-        return {low, high, trig_ranges(low.sin_d, low.cos_d, high.sin_d, high.cos_d), of_phi,
+        return {geometry_.theta_rad - high.phi, geometry_.theta_rad - low.phi,
+                trig_ranges(low.sin_d, low.cos_d, high.sin_d, high.cos_d), of_phi,
                 s.low >= 0.0    ? s
                 : s.high <= 0.0 ? Interval{-s.high, -s.low}
                                 : Interval{0.0, largest_magnitude(s)}};
@@ -170,16 +175,13 @@ class PhiResidual {
              std::max(log_slope_low, log_slope_high)}};
     }
 
-    // The range of d(R / V)/d phi between the scan points a and b, where the airfoil has
-    // ranges there. With u = |sin phi| and d(cL)/d phi = -cL' (eq. 2.2):
+    // The range of d(R / V)/d phi over a span (span_of), where the airfoil has ranges there. With u
+    // = |sin phi| and d(cL)/d phi = -cL' (eq. 2.2):
     //   d T1 / d phi = sigma/4 (-cL' cos d - cL sin d + cD' sin d - cD cos d),
     //   d (F T2) / d phi = (u F_u) u' sin d + F (u' sin d + u cos d),  u' = sgn(sin phi) cos phi,
     // with the ranges of u F_u and F from tip_loss_over.
-    std::optional<Interval> slope_between(const ScanPoint& a, const ScanPoint& b) const {
-        const Span span = span_of(a, b);
-        const double alpha_low = geometry_.theta_rad - span.high.phi;
-        const double alpha_high = geometry_.theta_rad - span.low.phi;
-        const auto polar = airfoil_.ranges_over(alpha_low, alpha_high);
+    std::optional<Interval> slope_over(const Span& span) const {
+        const auto polar = airfoil_.ranges_over(span.alpha_low, span.alpha_high);
         if (!polar) return {};
         const Interval sin_d = span.of_d.sin, cos_d = span.of_d.cos;
         const Interval t1 =
@@ -196,7 +198,7 @@ class PhiResidual {
         return t1 - t2;
     }
 
-    // A bound of |d2(R / V)/d phi2| between the scan points a and b, from the airfoil's greatest
+    // A bound of |d2(R / V)/d phi2| over a span (span_of), from the airfoil's greatest
     // magnitudes over the cells there (AirfoilSet::AtRadius::curvature_coefficient_over), where
     // sin phi keeps its sign (|sin phi| is smooth) and the airfoil has them. From
     //   d2 T1 / d phi2 = sigma/4 (cL'' cos d + 2 cL' sin d - cL cos d - cD'' sin d - 2 cD' cos d
@@ -207,11 +209,9 @@ class PhiResidual {
     //   2 F_u + u F_uu = G2(f) f^2 / u = G2(f) f^3 / c,
     // G2 = d2F/df2 (f = c / u, eq. 2.33), u F_u + F in [-tip_loss_log_slope_bound, 1], and
     // |G2| f^3 / c and |G2| f^2 / u bounded (tip_loss.hpp).
-    std::optional<double> curvature_bound(const ScanPoint& a, const ScanPoint& b) const {
-        const Span span = span_of(a, b);
+    std::optional<double> curvature_bound(const Span& span) const {
         if (!(span.abs_sin_phi.low > 0.0)) return {};
-        const auto polar = airfoil_.curvature_coefficient_over(geometry_.theta_rad - span.high.phi,
-                                                               geometry_.theta_rad - span.low.phi);
+        const auto polar = airfoil_.curvature_coefficient_over(span.alpha_low, span.alpha_high);
         if (!polar) return {};
         const double sin_d = largest_magnitude(span.of_d.sin);
         const double cos_d = largest_magnitude(span.of_d.cos);
@@ -340,13 +340,13 @@ const std::array<SinCos, scan_steps>& scan_offsets() {
 
 // R / V at a scan point.
 double per_speed_at(const PhiResidual& residual, const ScanPoint& p) {
-    return residual.per_speed(residual.residual_only(p.sin, p.cos, residual.lift_drag_at(p.phi)));
+    return residual.per_speed(residual.residual_only(p));
 }
 
 // Whether R keeps the sign `sign` between near and far, given R / V there (of that sign): where
 // its ends exceed what its curvature lets it lose between them (R / V >= its linear
 // interpolation - M (phi - a)(b - phi) / 2 >= the lesser end - M h^2 / 8,
-// PhiResidual::curvature_bound); where it is monotone there (PhiResidual::slope_between); or
+// PhiResidual::curvature_bound); where it is monotone there (PhiResidual::slope_over); or
 // where they exceed what its slope lets it lose, s R(phi) >= max(s R(a) - G (phi - a),
 // s R(b) - G (b - phi)) >= (s R(a) + s R(b) - G h) / 2. Also where the airfoil has no ranges
 // there: such steps are taken as the scan always took them.
@@ -354,9 +354,10 @@ bool keeps_sign(const PhiResidual& residual, const ScanPoint& near, const ScanPo
                 double sign, double at_near, double at_far) {
     const double h = std::abs(far.d - near.d);
     const double lesser = std::min(sign * at_near, sign * at_far);
-    const auto curvature = residual.curvature_bound(near, far);
+    const auto span = residual.span_of(near, far);
+    const auto curvature = residual.curvature_bound(span);
     if (curvature && lesser > *curvature * h * h / 8.0 + certified_slack) return true;
-    const auto slope = residual.slope_between(near, far);
+    const auto slope = residual.slope_over(span);
     if (!slope || slope->low > 0.0 || slope->high < 0.0) return true;
     return sign * (at_near + at_far) - largest_magnitude(*slope) * h > 2.0 * certified_slack;
 }
@@ -523,12 +524,9 @@ SectionSolution solve(const SectionGeometry& geometry, const AirfoilSet::AtRadiu
             ScanPoint a{}, c = b;
             const auto point_a = [&] { return a = point_at(k - 1, direction); };
             double ra = at_a.value, rb = at_b.value;
-            const auto value_at = [&](const ScanPoint& p) {
-                return residual.residual_only(p.sin, p.cos, residual.lift_drag_at(p.phi));
-            };
             if (sign_change(ra, rb)) {
                 point_a();
-                if (at_a.is_sign) ra = value_at(a);
+                if (at_a.is_sign) ra = residual.residual_only(a);
                 if (at_b.is_sign) rb = residual.residual_only(b.sin, b.cos, coeff_b);
             } else {
                 if constexpr (search == RootSearch::scan) continue;
@@ -539,10 +537,11 @@ SectionSolution solve(const SectionGeometry& geometry, const AirfoilSet::AtRadiu
                     at_a = scanned(point_a(), residual.lift_drag_at(a.phi));
                 if (k > on.curvature_end) {
                     on.curvature_end = std::min(k - 1 + curvature_cover_steps, scan_steps - 1);
-                    on.curvature = residual
-                                       .curvature_bound(point_at(k - 1, direction),
-                                                        point_at(on.curvature_end, direction))
-                                       .value_or(std::numeric_limits<double>::quiet_NaN());
+                    on.curvature =
+                        residual
+                            .curvature_bound(residual.span_of(
+                                point_at(k - 1, direction), point_at(on.curvature_end, direction)))
+                            .value_or(std::numeric_limits<double>::quiet_NaN());
                 }
                 if (std::min(at_a.least_per_speed, at_b.least_per_speed) >
                     on.curvature * scan_step * scan_step / 8.0 + certified_slack)
@@ -555,8 +554,8 @@ SectionSolution solve(const SectionGeometry& geometry, const AirfoilSet::AtRadiu
                                                        per_speed(at_a, a), per_speed(at_b, b));
                 if (!hidden) continue;
                 std::tie(a, c) = *hidden;
-                ra = value_at(a);
-                rb = value_at(c);
+                ra = residual.residual_only(a);
+                rb = residual.residual_only(c);
             }
             const Root root = a.phi < c.phi
                                   ? refine_root(residual, {a.phi, c.phi, ra, rb}, {a.sin, a.cos})
