@@ -26,12 +26,12 @@ Polar::Polar(PolarTable table)
     for (std::size_t i = 0; i < cells; ++i) {
         const auto lift = lift_.bounds_in_cell(i);
         const auto drag = drag_.bounds_in_cell(i);
-        cell_bounds_.push_back(
-            {lift_.knot(i), lift_.knot(i + 1), lift.low, lift.high, drag.low, drag.high});
         const auto lift_slope = lift_.slope_bounds_in_cell(i);
         const auto drag_slope = drag_.slope_bounds_in_cell(i);
-        lift_slope_ranges_.push_back({lift_slope.low, lift_slope.high});
-        drag_slope_ranges_.push_back({drag_slope.low, drag_slope.high});
+        cell_ranges_.push_back({{lift.low, lift.high},
+                                {drag.low, drag.high},
+                                {lift_slope.low, lift_slope.high},
+                                {drag_slope.low, drag_slope.high}});
         const auto largest = [](CubicSpline::Bounds b) { return std::max(-b.low, b.high); };
         curvature_coefficients_.push_back(
             lift_.largest_curvature_in_cell(i) + 2.0 * largest(lift_slope) + largest(lift) +
@@ -60,16 +60,9 @@ LiftSignRun Polar::lift_sign_run(double alpha_b_rad) const {
 std::optional<PolarRanges> Polar::ranges_over(double low_rad, double high_rad) const {
     if (!inside_unwrapped(low_rad) || !inside_unwrapped(high_rad)) return {};
     const std::size_t first = lift_.cell(low_rad), last = lift_.cell(high_rad);
-    const auto ranges_of = [&](std::size_t i) {
-        const auto& c = cell_bounds_[i];
-        return PolarRanges{{c.lift_low, c.lift_high},
-                           {c.drag_low, c.drag_high},
-                           lift_slope_ranges_[i],
-                           drag_slope_ranges_[i]};
-    };
-    auto ranges = ranges_of(first);
+    auto ranges = cell_ranges_[first];
     for (std::size_t i = first + 1; i <= last; ++i) {
-        const auto cell = ranges_of(i);
+        const auto& cell = cell_ranges_[i];
         ranges = {hull(ranges.lift, cell.lift), hull(ranges.drag, cell.drag),
                   hull(ranges.lift_slope, cell.lift_slope),
                   hull(ranges.drag_slope, cell.drag_slope)};

@@ -98,10 +98,10 @@ class Polar {
                alpha < lift_.back_x();
     }
 
-    std::vector<PolarCellBounds> cell_bounds_;                    // per cell of the table
-    std::vector<Interval> lift_slope_ranges_, drag_slope_ranges_; // per cell of the table
-    std::vector<LiftSignRun> lift_sign_runs_;                     // per cell of the table
-    std::vector<double> curvature_coefficients_;                  // per cell of the table
+    // Per cell of the table (its ends are the spline's knots).
+    std::vector<PolarRanges> cell_ranges_;
+    std::vector<LiftSignRun> lift_sign_runs_;
+    std::vector<double> curvature_coefficients_;
 };
 
 LiftDrag Polar::lift_drag_at(double alpha_b_rad) const {
@@ -120,16 +120,19 @@ template <class Visit>
 void Polar::visit_cells_from(double alpha_b_rad, double direction, Visit&& visit) const {
     if (!inside_unwrapped(alpha_b_rad)) return;
     const std::ptrdiff_t step = direction > 0.0 ? 1 : -1;
-    const auto cells = static_cast<std::ptrdiff_t>(cell_bounds_.size());
+    const auto cells = static_cast<std::ptrdiff_t>(cell_ranges_.size());
     for (auto i = static_cast<std::ptrdiff_t>(lift_.cell(alpha_b_rad)); i >= 0 && i < cells;
          i += step) {
         // A cell reaching past the circle is visited clipped to it, and is the last: at() wraps
         // angles beyond the circle, so a table's rows past +-180 deg are never the values there.
-        auto cell = cell_bounds_[i];
-        const bool last = cell.low_rad < -std::numbers::pi || cell.high_rad > unwrapped_high;
-        cell.low_rad = std::max(cell.low_rad, -std::numbers::pi);
-        cell.high_rad = std::min(cell.high_rad, unwrapped_high);
-        if (!visit(cell) || last) return;
+        const auto cell = static_cast<std::size_t>(i);
+        const double low = lift_.knot(cell), high = lift_.knot(cell + 1);
+        const auto& r = cell_ranges_[cell];
+        const bool last = low < -std::numbers::pi || high > unwrapped_high;
+        if (!visit(PolarCellBounds{std::max(low, -std::numbers::pi), std::min(high, unwrapped_high),
+                                   r.lift.low, r.lift.high, r.drag.low, r.drag.high}) ||
+            last)
+            return;
     }
 }
 
